@@ -9,6 +9,7 @@ import sys
 
 from seakeeping.io.check import check, for_output_dir
 from seakeeping.io.config import apply_preset
+from seakeeping.io.jobs import cancel_rescheduling_timers
 from seakeeping.io.stale import clear_stale, mark_stale
 
 min_version("8.0")
@@ -75,13 +76,16 @@ localrules:
 
 
 # A failed run renames the previous report to validation.STALE.html/.pdf (banner inside), so it
-# cannot be taken for the current one; a successful run removes those copies.
+# cannot be taken for the current one; a successful run removes those copies. Either way the
+# scheduler's idle wake-up timers are cancelled: Python's exit would wait ~1 s for the last one.
 onerror:
     mark_stale(REPORTS, "a job failed; see the messages above")
+    cancel_rescheduling_timers()
 
 
 onsuccess:
     clear_stale(REPORTS)
+    cancel_rescheduling_timers()
 
 
 rule all:

@@ -171,3 +171,16 @@ def test_workers_do_not_rerun_the_main_script(here):
     finally:
         jobs.shutdown_pool()
     assert (here / "main.txt").read_text() == "None"  # else the path of the scheduler's main script
+
+
+def test_cancelling_the_rescheduling_timers_lets_the_process_exit_at_once():
+    """Snakemake's scheduler leaves a non-daemon 1 s Timer per scheduling round (the run's exit
+    joined the last one); after the cancel a pending timer ends without calling its function."""
+    import threading
+
+    fired = []
+    timer = threading.Timer(60.0, lambda: fired.append(True))  # 60 s: far beyond the join below
+    timer.start()
+    assert jobs.cancel_rescheduling_timers() >= 1
+    timer.join(timeout=5.0)  # the thread ends as soon as it sees the cancel (5 s: a slow, loaded machine)
+    assert not timer.is_alive() and fired == []

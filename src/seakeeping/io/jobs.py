@@ -149,6 +149,22 @@ def shutdown_pool() -> None:
         pool.shutdown(wait=True, cancel_futures=True)
 
 
+def cancel_rescheduling_timers() -> int:
+    """Cancel the scheduler's pending re-evaluation timers; returns how many (call at the run's end).
+
+    Snakemake's scheduler (9.x, ``--max-jobs-per-timespan``, default 100/1s) starts a non-daemon
+    ``threading.Timer`` of one timespan after each scheduling round, only to wake the scheduler
+    again. After the last job nothing waits for it, but Python's exit does: it joins every
+    non-daemon thread, so each run ended ~1 s after its last job (measured: 1.3 s between the end of
+    report_pdf and the exit of ``snakemake -j2``). Called from the Snakefile's ``onsuccess`` and
+    ``onerror`` hooks, when the scheduler has returned; cancelling a timer only skips its wake-up.
+    """
+    timers = [thread for thread in threading.enumerate() if isinstance(thread, threading.Timer)]
+    for timer in timers:
+        timer.cancel()
+    return len(timers)
+
+
 def worker_count(cores: int | None) -> int:
     """Workers of the pool: the run's cores (``-j``), at least 1, at most the machine's CPUs."""
     return max(1, min(int(cores or 1), os.cpu_count() or 1))
