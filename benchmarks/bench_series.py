@@ -88,7 +88,7 @@ def main() -> None:
     print(f"config {options.configfile}: series {name}, {len(batches)} batch jobs of {size} variants")
     print(f"clean run      {clean:7.1f} s   (target {TARGETS.get(options.configfile, float('nan')):.0f} s)")
     print(f"batch jobs' CPU time {cpu:7.1f} s in total ({cpu / (total_old * len(old['froude'])) * 1e3:.1f} ms per "
-          f"variant and speed, start-up included)")
+          f"variant and speed, measured in the pool's workers: no start-up)")
     print(f"no-op rerun    {noop:7.1f} s   (target 3 s)")
     print(f"peak memory    {peak:7.0f} MB  (process tree; largest job {job_rss:.0f} MB; target 2000 MB)")
     print(f"append one cb value ({total_old // len(values)} variants): the dry run starts "

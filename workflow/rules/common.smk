@@ -27,8 +27,8 @@
 # hydrostatics_json_of, half_breadths_csv_of (the geometry job's outputs for the job's hull; they
 # reject a (hull, fn) pair the config does not list, as offsets_of does).
 #
-# `snakemake --lint` flags a .smk file that has both `def`s and rules, and rules lacking a conda
-# directive (use "../envs/seakeeping.yaml"). So functions live here, rules in the stage files.
+# `snakemake --lint` flags a .smk file that has both `def`s and rules. So functions live here, rules
+# in the stage files.
 #
 # Wildcards: {hull} matches only configured hull ids and {fn} only configured Froude tags;
 # offsets_of rejects a (hull, fn) pair the config does not list.

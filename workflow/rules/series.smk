@@ -1,6 +1,8 @@
 # Systematic series (issue 14): one job per batch of variants computes every speed and frequency
 # of its variants in one process (offsets generated in memory); a light merge per series. The
 # report's series section reads the merged summaries (report.smk). Helpers: series_common.smk.
+# The scripts run in the worker pool like the validation jobs' (seakeeping.io.jobs): a batch in a
+# cluster job (profiles/slurm) runs its script inline in that job's process.
 
 
 localrules:
@@ -8,6 +10,8 @@ localrules:
 
 
 rule series_batch:
+    input:
+        script=job_script("series_batch.py"),
     output:
         raos="results/series/{series}/batches/batch-{batch}.raos.csv",
         summary="results/series/{series}/batches/batch-{batch}.summary.csv",
@@ -16,43 +20,38 @@ rule series_batch:
     params:
         **rule_params("series_batch", hull=None),
         settings=series_settings_of,  # this batch's part of the series: block (RULE_KEYS: no hull key)
-    conda:
-        "../envs/seakeeping.yaml"
     log:
         "logs/series/{series}/batch-{batch}.log",
     priority: 20  # needs no other job's output: early, beside the validation jobs, not last before the report
-    benchmark:
-        "benchmarks/out/series/{series}/batch-{batch}.tsv"
-    script:
-        "../scripts/series_batch.py"
+    run:
+        SCRIPTS.run(locals())  # series_batch.py in a worker process (seakeeping.io.jobs)
 
 
 rule series_summary:
     input:
         summaries=series_summaries_of,
         unrealisable=series_unrealisable_of,
+        script=job_script("series_summary.py"),
     params:
         **rule_params("series_summary", hull=None),
     output:
         summary="results/series/{series}/summary.csv",
         unrealisable="results/series/{series}/unrealisable.csv",
-    conda:
-        "../envs/seakeeping.yaml"
     log:
         "logs/series/{series}/summary.log",
-    script:
-        "../scripts/series_summary.py"
+    run:
+        SCRIPTS.run(locals())  # series_summary.py in a worker process (seakeeping.io.jobs)
 
 
 rule series_offsets:
+    input:
+        script=job_script("series_offsets.py"),
     output:
         directory("results/series/{series}/offsets/batch-{batch}"),
     params:
         **rule_params("series_offsets", hull=None),
         settings=series_settings_of,  # this batch's part of the series: block (RULE_KEYS: no hull key)
-    conda:
-        "../envs/seakeeping.yaml"
     log:
         "logs/series/{series}/offsets-{batch}.log",
-    script:
-        "../scripts/series_offsets.py"
+    run:
+        SCRIPTS.run(locals())  # series_offsets.py in a worker process (seakeeping.io.jobs)
