@@ -9,10 +9,15 @@ import sys
 
 from seakeeping.io.check import check, for_output_dir
 from seakeeping.io.config import apply_preset
-from seakeeping.io.jobs import cancel_rescheduling_timers
+from seakeeping.io.jobs import cancel_rescheduling_timers, start_worker_server
 from seakeeping.io.stale import clear_stale, mark_stale
 
 min_version("8.0")
+
+# The job workers' forkserver imports numpy, pandas and matplotlib while this process parses the
+# config and builds the DAG (seakeeping.io.jobs; not in a cluster job's process).
+if workflow.is_main_process:
+    start_worker_server()
 
 
 # The shipped config, unless --configfile names others (then those alone, not merged into this).

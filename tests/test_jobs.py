@@ -184,3 +184,46 @@ def test_cancelling_the_rescheduling_timers_lets_the_process_exit_at_once():
     assert jobs.cancel_rescheduling_timers() >= 1
     timer.join(timeout=5.0)  # the thread ends as soon as it sees the cancel (5 s: a slow, loaded machine)
     assert not timer.is_alive() and fired == []
+
+
+def test_the_server_started_before_the_pool_serves_its_workers_with_the_preload_imported(here):
+    """start_worker_server (the Snakefile, before the DAG) starts the forkserver the pool uses later:
+    one server, and its workers have the preload (WeasyPrint among it) imported before any job."""
+    from multiprocessing import forkserver
+
+    jobs.start_worker_server()
+    server = forkserver._forkserver._forkserver_pid
+    assert server is not None
+    jobs.start_worker_server()  # idempotent: the same server
+    assert forkserver._forkserver._forkserver_pid == server
+    runner = jobs.ScriptRunner({}, pool=True, cores=1)
+    try:
+        runner.run(job(here, """
+            import sys
+            from pathlib import Path
+            Path("loaded.txt").write_text(" ".join(m for m in ("pandas", "matplotlib.pyplot", "weasyprint")
+                                                   if m in sys.modules))
+        """))
+    finally:
+        jobs.shutdown_pool()
+    assert forkserver._forkserver._forkserver_pid == server
+    assert (here / "loaded.txt").read_text() == "pandas matplotlib.pyplot weasyprint"
+
+
+def test_the_pdf_preload_survives_a_weasyprint_that_cannot_load_its_libraries(monkeypatch):
+    """WeasyPrint without Pango raises OSError at import; the forkserver would die of it (it skips
+    only ImportError), so the preload module swallows it and the PDF job reports it itself."""
+    import builtins
+    import importlib
+
+    import seakeeping.report.pdf_preload as preload
+
+    real_import = builtins.__import__
+
+    def no_pango(name, *args, **kwargs):
+        if name == "weasyprint":
+            raise OSError("cannot load library 'libpango-1.0-0'")
+        return real_import(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", no_pango)
+    importlib.reload(preload)  # does not raise

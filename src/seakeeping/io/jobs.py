@@ -50,8 +50,9 @@ from pathlib import Path
 from typing import Any
 
 # Imported once by the forkserver, before it forks the workers: what most jobs import (measured
-# with `python -X importtime`: pandas ~0.4 s, matplotlib.pyplot ~0.5 s, the rest ~0.3 s). The PDF
-# (WeasyPrint) and the HTML (Jinja2) are one job each and are imported by that job's worker.
+# with `python -X importtime`: pandas ~0.4 s, matplotlib.pyplot ~0.5 s, the rest ~0.3 s), and
+# WeasyPrint with pypdf (~0.45 s), which only the PDF job uses: that job is the run's serial tail,
+# while the server imports during the DAG build (start_worker_server), on the other core.
 PRELOAD = (
     "seakeeping.io.jobs",
     "snakemake.iocontainers",  # the classes of the pickled `snakemake` object
@@ -67,6 +68,7 @@ PRELOAD = (
     "seakeeping.report.figures",
     "seakeeping.validation.experiments",
     "seakeeping.validation.metrics",
+    "seakeeping.report.pdf_preload",  # weasyprint and pypdf, if they import
 )
 
 _FORMAT = "%(asctime)s %(levelname)s %(name)s: %(message)s"  # the job log's (seakeeping.io.joblog)
@@ -85,16 +87,39 @@ _lock = threading.Lock()
 _pool: ProcessPoolExecutor | None = None
 
 
+def _context():
+    """The pool's multiprocessing context: forkserver (the scheduler is threaded and must not fork
+    itself; the server is a fresh interpreter that imports PRELOAD once and forks each worker from
+    that state)."""
+    context = multiprocessing.get_context("forkserver")
+    context.set_forkserver_preload(list(PRELOAD))
+    return context
+
+
+def start_worker_server() -> None:
+    """Start the pool's forkserver now, in the background (idempotent; POSIX only).
+
+    The Snakefile calls it first thing in the process that schedules the jobs: the server imports
+    PRELOAD (~0.6 s: numpy, pandas, matplotlib) on the other core while this process reads the
+    config, checks the input files and builds the DAG (~0.9 s), instead of after them, when the
+    first job is handed out. A run that executes no job (``-n``, ``--lint``) spends that CPU for
+    nothing; its wall time is not affected (the server is a separate process that exits with this one).
+    """
+    if sys.platform == "win32":
+        return
+    from multiprocessing import forkserver
+
+    _context()
+    with _lock, _main_path_hidden():
+        forkserver.ensure_running()
+
+
 def _get_pool(workers: int) -> ProcessPoolExecutor:
     """The pool, created with all its workers on first use (or after a broken one)."""
     global _pool
     with _lock:
         if _pool is None:
-            # forkserver: the scheduler is threaded and must not fork itself; the server is a fresh
-            # interpreter that imports PRELOAD once and forks each worker from that state
-            context = multiprocessing.get_context("forkserver")
-            context.set_forkserver_preload(list(PRELOAD))
-            pool = ProcessPoolExecutor(max_workers=workers, mp_context=context)
+            pool = ProcessPoolExecutor(max_workers=workers, mp_context=_context())
             # every worker now (the pool forks one per submit while none is idle; see _submit)
             for _ in range(workers):
                 _submit(pool, _ready)
