@@ -9,7 +9,7 @@ import sys
 
 from seakeeping.io.check import check, for_output_dir
 from seakeeping.io.config import apply_preset
-from seakeeping.io.jobs import cancel_rescheduling_timers, start_worker_server
+from seakeeping.io.jobs import cancel_rescheduling_timers, drop_local_job_rate_limit, start_worker_server
 from seakeeping.io.stale import clear_stale, mark_stale
 
 min_version("8.0")
@@ -78,6 +78,11 @@ include: "workflow/rules/report_figures.smk"
 
 localrules:
     all,
+
+
+# Local jobs: no job rate limit (its timers kept the scheduler busy; seakeeping.io.jobs).
+onstart:
+    drop_local_job_rate_limit(workflow)
 
 
 # A failed run renames the previous report to validation.STALE.html/.pdf (banner inside), so it

@@ -227,3 +227,27 @@ def test_the_pdf_preload_survives_a_weasyprint_that_cannot_load_its_libraries(mo
 
     monkeypatch.setattr(builtins, "__import__", no_pango)
     importlib.reload(preload)  # does not raise
+
+
+def test_the_job_rate_limit_goes_for_local_runs_only():
+    """onstart's drop_local_job_rate_limit: off for the local executor, kept for a cluster's."""
+    from types import SimpleNamespace
+
+    local = SimpleNamespace(local_exec=True, scheduler=SimpleNamespace(job_rate_limiter=object()))
+    assert jobs.drop_local_job_rate_limit(local) and local.scheduler.job_rate_limiter is None
+    assert not jobs.drop_local_job_rate_limit(local)  # nothing left to drop
+    limiter = object()
+    cluster = SimpleNamespace(local_exec=False, scheduler=SimpleNamespace(job_rate_limiter=limiter))
+    assert not jobs.drop_local_job_rate_limit(cluster) and cluster.scheduler.job_rate_limiter is limiter
+
+
+def test_snakemakes_scheduler_still_has_the_rate_limit_the_hook_drops():
+    """The hook relies on JobScheduler.job_rate_limiter (None: no limit, no re-evaluation timers);
+    a Snakemake that renames it would make the hook a silent no-op: this says so instead."""
+    import inspect
+
+    from snakemake.scheduling.job_scheduler import JobScheduler
+
+    source = inspect.getsource(JobScheduler)
+    assert "self.job_rate_limiter = (" in source
+    assert "if self.job_rate_limiter is not None:\n" in source and "self._schedule_reevalutation(" in source

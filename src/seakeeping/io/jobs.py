@@ -190,6 +190,24 @@ def cancel_rescheduling_timers() -> int:
     return len(timers)
 
 
+def drop_local_job_rate_limit(workflow: Any) -> bool:
+    """Switch off the scheduler's job rate limit when the jobs run on this machine; True if it did.
+
+    Snakemake 9 (``--max-jobs-per-timespan``, default 100/1s, no way to say "none") ends every
+    scheduling round by starting a 1 s ``threading.Timer`` that starts another round, which starts
+    another timer: each finished job adds such a chain for good, so near the end of the shipped run
+    the scheduler ran ~80 rounds a second, ~2 s of CPU taken from the workers on 2 cores (and a
+    thread start each time). A rate limit guards a cluster's queue against floods of submissions;
+    for the local executor (at most ``-j`` jobs at once anyway) it has no use. Called from the
+    Snakefile's ``onstart`` hook: the scheduler exists, no round has run. A cluster run keeps it.
+    """
+    scheduler = getattr(workflow, "scheduler", None)
+    if not getattr(workflow, "local_exec", False) or getattr(scheduler, "job_rate_limiter", None) is None:
+        return False
+    scheduler.job_rate_limiter = None
+    return True
+
+
 def worker_count(cores: int | None) -> int:
     """Workers of the pool: the run's cores (``-j``), at least 1, at most the machine's CPUs."""
     return max(1, min(int(cores or 1), os.cpu_count() or 1))
