@@ -7,6 +7,7 @@ from seakeeping.io.config import rule_settings, wave_omega
 from seakeeping.io.joblog import job_log
 from seakeeping.io.provenance import write_json
 from seakeeping.strip import sectional_table
+from seakeeping.tools.files import write_csv_frame
 
 with job_log(snakemake.log[0]) as log:  # noqa: F821 (snakemake is injected)
     smk = snakemake  # noqa: F821
@@ -23,7 +24,7 @@ with job_log(snakemake.log[0]) as log:  # noqa: F821 (snakemake is injected)
             section_method=glob["section_method"], mapping_terms=glob["mapping_terms"],
             frank_segments=glob["frank_segments"],
         )
-        frame.to_csv(table, index=False)
+        write_csv_frame(table, frame)  # frame.to_csv's text, twice as fast for these full-precision floats
         diagnostics = [d.as_dict() for d in frame.attrs["diagnostics"]]
         log.info("%d sectional diagnostics", len(diagnostics))
         write_json(sidecar, {"hull": settings["hull"], "froude": froude, "section_method": glob["section_method"],
