@@ -439,6 +439,30 @@ def _dense_area(table: OffsetTable) -> np.ndarray:
     return hermite(x, area, slope, np.linspace(x[0], x[-1], _DENSE_STATIONS))
 
 
+def volume_and_wetted_surface(table: OffsetTable) -> tuple[float, float]:
+    """Volume [m^3] and wetted surface [m^2] of :func:`hydrostatics` of ``table``, bit for bit,
+    without the other particulars (for a fit that needs only these two, e.g.
+    :func:`seakeeping.geometry.hullforms.fit_amecrc_form`: ~half the work).
+
+    The same arithmetic as :func:`hydrostatics`: the sectional areas by Simpson over z, their
+    integral along x (the Simpson rows of a stacked call are row by row the arithmetic of one
+    call each), the girth integral of :func:`_wetted_surface`. A table :func:`hydrostatics`
+    rejects (no volume, no waterplane, CB outside (0, 1], a wetted surface not finite) goes to
+    :func:`hydrostatics` itself, so it raises the same error.
+    """
+    x, z, y = table.stations, table.waterlines, table.half_breadths
+    beam_x = 2.0 * y[-1]
+    area_x = 2.0 * simpson(y, z, axis=0)
+    volume, awp = (float(v) for v in simpson(np.stack([area_x, beam_x]), x))
+    if volume > 0.0 and awp > 0.0:
+        cb = volume / (table.length * float(beam_x.max()) * table.draft)
+        wetted = _wetted_surface(x, z, y)
+        if 0.0 < cb <= 1.0 + 1e-9 and np.isfinite(wetted):  # hydrostatics' own tests
+            return volume, wetted
+    h = hydrostatics(table)  # raises its error
+    return h.volume, h.wetted_surface
+
+
 def hydrostatics(table: OffsetTable, rho: float = 1000.0) -> Hydrostatics:
     """Hydrostatic particulars of the hull at its design waterline.
 

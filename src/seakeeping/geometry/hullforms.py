@@ -34,7 +34,7 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 from scipy.optimize import least_squares
 
-from .hull import hydrostatics
+from .hull import volume_and_wetted_surface
 from .table import OffsetTable
 
 logger = logging.getLogger(__name__)
@@ -250,8 +250,9 @@ def fit_amecrc_form(
         return replace(start, **dict(zip(names, map(float, v))))
 
     def residuals(v: np.ndarray) -> list[float]:
-        h = hydrostatics(form_of(v).table(stations=stations, waterlines=waterlines), rho=rho)
-        return [h.volume / volume - 1.0, h.wetted_surface / wetted_surface - 1.0]
+        # hydrostatics' volume and wetted surface, bit for bit, without its other particulars
+        v_table, s_table = volume_and_wetted_surface(form_of(v).table(stations=stations, waterlines=waterlines))
+        return [v_table / volume - 1.0, s_table / wetted_surface - 1.0]
 
     lower, upper = zip(*AMECRC_FITTED.values())
     x0 = [getattr(start, n) for n in names]

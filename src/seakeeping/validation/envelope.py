@@ -43,6 +43,14 @@ OMEGA_RTOL = 1e-9
 HEAVE_AT_HZ = 1.0
 
 
+def _bare(table: pd.DataFrame) -> pd.DataFrame:
+    """``table`` without its ``.attrs`` (a view on the same columns, no copy): pandas deep-copies
+    a frame's attrs into every column it hands out, and a variant's RAO table carries its
+    sectional diagnostics there (~0.01 s a table for its four columns, for nothing: only the
+    numbers are read)."""
+    return pd.DataFrame(table, copy=False)
+
+
 def reconstruction_raos(variants, *, froudes: Sequence[float], omega, kyy: float, kg: float,
                         lcg: float | None, mass: float | None, rho: float, g: float, n_sections: int,
                         theory: str, transom: bool, terms: int, length: float,
@@ -103,6 +111,7 @@ def rao_envelope(shipped: pd.DataFrame, variants: Sequence[pd.DataFrame]) -> pd.
     stacks = {q: [shipped[q].to_numpy(dtype=float)] for q in BAND_QUANTITIES}
     for n, table in enumerate(variants):
         name = table.attrs.get("variant", f"#{n}")
+        table = _bare(table)
         missing = [c for c in ("omega", *BAND_QUANTITIES) if c not in table.columns]
         if missing:
             raise ValueError(f"RAO table of variant {name} lacks column(s) {missing}")
@@ -125,6 +134,7 @@ def rao_envelope(shipped: pd.DataFrame, variants: Sequence[pd.DataFrame]) -> pd.
 def curve_numbers(raos: pd.DataFrame, at_hz: float = HEAVE_AT_HZ) -> dict[str, float]:
     """Heave and pitch peaks (maxima over the computed frequencies) [-] and heave at ``at_hz``
     [Hz] (linear interpolation; NaN outside the table's range) of one RAO table."""
+    raos = _bare(raos)
     f = raos["frequency_hz"].to_numpy(dtype=float)
     heave = raos["heave"].to_numpy(dtype=float)
     inside = f.min() <= at_hz <= f.max()
