@@ -3,7 +3,7 @@
 - :func:`seakeeping.geometry.hull.volume_and_wetted_surface` (the AMECRC fit's residual) against
   :func:`seakeeping.geometry.hydrostatics` on the shipped tables, on AMECRC forms across the fitted
   parameters' bounds and on odd and even grids (Simpson's end correction), and its errors;
-- :func:`seakeeping.validation.envelope._bare` (RAO columns read without pandas deep-copying a
+- :func:`seakeeping.tools.frames.without_attrs` (columns read without pandas deep-copying a
   table's attrs): same numbers, the caller's table and its attrs untouched.
 
 Equality is exact (==, not a tolerance): the fast paths do the same floating-point operations in
@@ -23,7 +23,8 @@ from seakeeping.geometry.hull import volume_and_wetted_surface
 from seakeeping.geometry.hullforms import AMECRC_FITTED, AmecrcForm, wigley_table
 from seakeeping.geometry.offsets.grid import OffsetsError
 from seakeeping.geometry.table import OffsetTable
-from seakeeping.validation.envelope import _bare, band_summary, curve_numbers, rao_envelope
+from seakeeping.tools.frames import without_attrs
+from seakeeping.validation.envelope import band_summary, curve_numbers, rao_envelope
 
 ROOT = Path(__file__).resolve().parents[1]
 SHIPPED = sorted((ROOT / "data/offsets").glob("*.xlsx")) + sorted((ROOT / "data/offsets").glob("*.csv"))
@@ -76,10 +77,10 @@ def _raos(scale: float) -> pd.DataFrame:
     return table
 
 
-def test_bare_drops_the_attrs_only():
+def testwithout_attrs_drops_the_attrs_only():
     table = _raos(1.0)
     table.attrs["diagnostics"] = [{"kind": "lewis", "section": i} for i in range(50)]
-    bare = _bare(table)
+    bare = without_attrs(table)
     assert bare.attrs == {} and len(table.attrs["diagnostics"]) == 50
     pd.testing.assert_frame_equal(bare, table, check_flags=False)
     assert np.shares_memory(bare["heave"].to_numpy(), table["heave"].to_numpy())  # a view, no copy

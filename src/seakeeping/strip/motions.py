@@ -57,6 +57,7 @@ from seakeeping.geometry import OffsetTable, Sections, read_offsets
 from seakeeping.geometry.results import HullGeometry, hull_geometry
 from seakeeping.sectional import lewis
 from seakeeping.sectional.methods import check_section_method, section_coefficients
+from seakeeping.tools.frames import without_attrs
 
 from .added_resistance import ShortWave, gerritsma_beukelman
 from .coefficients import (COEFFICIENT_NAMES, RESTORING_NAMES, Theory, integration_weights, speed_in_formulas,
@@ -520,6 +521,7 @@ def _sorted_by_section_and_omega(table: pd.DataFrame) -> bool:
 
 def _sectional_arrays(sectional: pd.DataFrame, secs: Sections, w0, we) -> tuple[np.ndarray, np.ndarray]:
     """(a33, b33) of shape (sections, frequencies) from a :func:`sectional_table`, checked."""
+    sectional = without_attrs(sectional)  # the numbers: pandas would deep-copy its diagnostics into every column
     missing = [c for c in SECTIONAL_COLUMNS if c not in sectional.columns]
     if missing:
         raise ValueError(f"sectional table lacks column(s) {missing}; expected {list(SECTIONAL_COLUMNS)}")

@@ -3,6 +3,8 @@
 - :mod:`.files`: atomic writing (temporary file + rename, mode 0644): the one writer of result files.
 - :mod:`.textfiles`: the commented-``#``-header CSV reader with ``file:line`` errors, and the
   finite-number parser.
+- :mod:`.frames`: a pandas table's columns without its ``.attrs`` (which pandas deep-copies into
+  every column read).
 - :mod:`.numerics`: composite Simpson weights and PCHIP in numpy alone (SciPy's arithmetic;
   ``docs/architecture.md`` records the start-up measurement behind keeping them).
 

@@ -23,6 +23,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from seakeeping.tools.frames import without_attrs
+
 logger = logging.getLogger(__name__)
 
 #: The quantities of the band (RAO table columns) and the envelope's columns.
@@ -41,14 +43,6 @@ OMEGA_RTOL = 1e-9
 #: The frequency at which the summary quotes the heave band [Hz] (the middle of the AMECRC
 #: tank's tested range 0.6-1.4 Hz).
 HEAVE_AT_HZ = 1.0
-
-
-def _bare(table: pd.DataFrame) -> pd.DataFrame:
-    """``table`` without its ``.attrs`` (a view on the same columns, no copy): pandas deep-copies
-    a frame's attrs into every column it hands out, and a variant's RAO table carries its
-    sectional diagnostics there (~0.01 s a table for its four columns, for nothing: only the
-    numbers are read)."""
-    return pd.DataFrame(table, copy=False)
 
 
 def reconstruction_raos(variants, *, froudes: Sequence[float], omega, kyy: float, kg: float,
@@ -111,7 +105,7 @@ def rao_envelope(shipped: pd.DataFrame, variants: Sequence[pd.DataFrame]) -> pd.
     stacks = {q: [shipped[q].to_numpy(dtype=float)] for q in BAND_QUANTITIES}
     for n, table in enumerate(variants):
         name = table.attrs.get("variant", f"#{n}")
-        table = _bare(table)
+        table = without_attrs(table)  # its diagnostics are not deep-copied into every column read
         missing = [c for c in ("omega", *BAND_QUANTITIES) if c not in table.columns]
         if missing:
             raise ValueError(f"RAO table of variant {name} lacks column(s) {missing}")
@@ -134,7 +128,7 @@ def rao_envelope(shipped: pd.DataFrame, variants: Sequence[pd.DataFrame]) -> pd.
 def curve_numbers(raos: pd.DataFrame, at_hz: float = HEAVE_AT_HZ) -> dict[str, float]:
     """Heave and pitch peaks (maxima over the computed frequencies) [-] and heave at ``at_hz``
     [Hz] (linear interpolation; NaN outside the table's range) of one RAO table."""
-    raos = _bare(raos)
+    raos = without_attrs(raos)  # its diagnostics are not deep-copied into every column read
     f = raos["frequency_hz"].to_numpy(dtype=float)
     heave = raos["heave"].to_numpy(dtype=float)
     inside = f.min() <= at_hz <= f.max()

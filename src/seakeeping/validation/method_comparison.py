@@ -58,6 +58,7 @@ import numpy as np
 import pandas as pd
 
 from seakeeping.conventions import COEFFICIENT_NAMES, fn_tag, froude_speed, omega_sqrt_length_over_g
+from seakeeping.tools.frames import without_attrs
 from seakeeping.validation import layers
 
 logger = logging.getLogger(__name__)
@@ -315,7 +316,9 @@ def compare_methods(cases: Sequence[ComparisonCase], *, section_methods: Sequenc
                             kg=e["kg"], lcg=e.get("lcg"), mass=e.get("displacement"), rho=rho, g=g,
                             theory=theory, transom=transom, terms=terms, length=length,
                             excitation=excitation)
-                        wave_points, wave_curves = _wave_layers(case, result.coefficients, result.raos, g=g)
+                        # the numbers only: without their diagnostics, which pandas would deep-copy into every column read
+                        wave_points, wave_curves = _wave_layers(case, without_attrs(result.coefficients),
+                                                                without_attrs(result.raos), g=g)
                         metrics = layers.layer_metrics(layers._concat(wave_points), wave_curves)
                         if len(rad_metrics):
                             metrics = (pd.concat([rad_metrics, metrics], ignore_index=True) if len(metrics)
