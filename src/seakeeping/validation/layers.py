@@ -48,6 +48,8 @@ References
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import logging
 import math
 from collections.abc import Sequence
@@ -156,10 +158,50 @@ def _phase_frame(layer, hull, froude, quantity, rows: pd.DataFrame, x, x_curve, 
                     rows["wave_amplitude_m"][has], rows["source_ref"][has], phase=True)
 
 
+#: The selections of measured rows kept while :func:`cached_selections` is active (None: not kept).
+_SELECTIONS: contextvars.ContextVar[dict | None] = contextvars.ContextVar("layer_selections", default=None)
+
+
+@contextlib.contextmanager
+def cached_selections():
+    """While active (a ``with`` block, or as a decorator), each selection of measured rows that
+    :func:`radiation_points`, :func:`excitation_points` and :func:`motion_points` make is computed
+    once per data table and reused: a caller that scores many computed curves against the same
+    measurements (``method_comparison``: every combination of methods on every case) selects
+    them once, not once per combination. The data tables must not change inside the block (the
+    selections are keyed on the table object); the cached arrays are read-only and every call gets
+    its own dict of them. Nested use keeps the outer cache."""
+    if _SELECTIONS.get() is not None:
+        yield
+        return
+    token = _SELECTIONS.set({})
+    try:
+        yield
+    finally:
+        _SELECTIONS.reset(token)
+
+
 def _selected(table: pd.DataFrame, column: str, value: str, wanted: dict) -> dict | None:
     """The rows of ``table`` whose ``column`` equals ``value`` as numpy arrays, one per ``wanted``
     column name -> dtype (None: as stored), each converted on the whole column and then masked
-    (as ``table[mask][name].to_numpy(dtype)``, without a frame per selection); None if no row."""
+    (as ``table[mask][name].to_numpy(dtype)``, without a frame per selection); None if no row.
+    Inside :func:`cached_selections`, computed once per (table, column, value, wanted)."""
+    cache = _SELECTIONS.get()
+    if cache is None:
+        return _select(table, column, value, wanted)
+    key = (id(table), column, value, tuple(wanted.items()))
+    hit = cache.get(key)
+    if hit is None or hit[0] is not table:  # the entry keeps its table alive: its id is not reused
+        rows = _select(table, column, value, wanted)
+        if rows is not None:
+            for array in rows.values():
+                array.setflags(write=False)
+        hit = cache[key] = (table, rows)
+    return None if hit[1] is None else dict(hit[1])
+
+
+def _select(table: pd.DataFrame, column: str, value: str, wanted: dict) -> dict | None:
+    """:func:`_selected` without the cache."""
     mask = (table[column] == value).to_numpy()
     if not mask.any():
         return None

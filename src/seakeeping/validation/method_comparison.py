@@ -250,6 +250,7 @@ def _wave_layers(case: ComparisonCase, coefficients: pd.DataFrame, raos: pd.Data
     return points, curves
 
 
+@layers.cached_selections()  # the measured rows selected once per data table, not per combination
 def compare_methods(cases: Sequence[ComparisonCase], *, section_methods: Sequence[str] | None = None,
                     theories: Sequence[str] | None = None, excitations: Sequence[str] | None = None,
                     g: float = 9.81, terms: int = 7, transom: bool = True, mapping_terms: int = 10,

@@ -1,0 +1,85 @@
+"""layers.cached_selections: the measured rows selected once per data table give the same points.
+
+method_comparison scores every combination of methods against the same measurements; inside
+:func:`seakeeping.validation.layers.cached_selections` the selections of measured rows are made
+once per table. Checked here on the shipped Journée (1992) Wigley III files: the points are equal
+(exactly) with and without the cache, the cached arrays are read-only and each call gets its own
+dict, another table object is selected afresh, and nothing is kept after the block.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from seakeeping.validation import layers
+from seakeeping.validation.captive import read_captive
+from seakeeping.validation.experiments import read_experiment
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT / "data/experiments"
+
+
+def _raos() -> pd.DataFrame:
+    """A smooth stand-in RAO table over the measured wave lengths (the points need a computed curve)."""
+    x = np.linspace(0.3, 3.0, 60)  # lambda/L [-]
+    return pd.DataFrame({"wavelength_over_L": x, "heave": np.tanh(x), "pitch": x / (1 + x**2),
+                         "heave_phase_deg": -30 * x, "pitch_phase_deg": -60 * x, "added_resistance": np.exp(-x)})
+
+
+def _coefficients() -> pd.DataFrame:
+    """A stand-in coefficient table (omega [rad/s], complex F3, F5 [N/m, N m/m])."""
+    w = np.linspace(2.0, 12.0, 80)
+    return pd.DataFrame({"omega": w, "F3_re": 1e3 / w, "F3_im": 2e2 * np.sin(w), "F5_re": 3e2 * np.cos(w),
+                         "F5_im": 1e2 / w})
+
+
+def _all_points(motions, waves) -> list[pd.DataFrame]:
+    return [layers.motion_points(_raos(), motions), layers.excitation_points(_coefficients(), waves)]
+
+
+def test_points_are_the_same_with_the_cache():
+    motions = read_experiment(DATA / "wigley-III_fn-0.200_journee1992.csv")
+    waves = read_captive(DATA / "wigley-III_fn-0.200_journee1992_waveloads.csv")
+    plain = _all_points(motions, waves)
+    assert all(len(p) for p in plain)  # the files hold points of both kinds
+    with layers.cached_selections():
+        first, again = _all_points(motions, waves), _all_points(motions, waves)
+    for a, b, c in zip(plain, first, again):
+        pd.testing.assert_frame_equal(a, b, check_exact=True)
+        pd.testing.assert_frame_equal(a, c, check_exact=True)
+
+
+def test_cached_rows_are_read_only_and_each_call_gets_its_own_dict():
+    table = read_experiment(DATA / "wigley-III_fn-0.200_journee1992.csv").data
+    wanted = {"wavelength_over_L": float, "value": float}
+    with layers.cached_selections():
+        a = layers._selected(table, "quantity", "heave", wanted)
+        b = layers._selected(table, "quantity", "heave", wanted)
+        assert a is not b and a.keys() == b.keys()
+        assert all(a[k] is b[k] for k in a)  # computed once
+        with pytest.raises(ValueError, match="read-only"):
+            a["value"] *= 2.0
+        a["value"] = np.zeros(1)  # replacing an entry of one's own dict leaves the cache alone
+        c = layers._selected(table, "quantity", "heave", wanted)
+        assert c["value"] is b["value"]
+        copy = table.copy()  # another object (even with equal content) is selected afresh
+        d = layers._selected(copy, "quantity", "heave", wanted)
+        assert d["value"] is not b["value"] and np.array_equal(d["value"], b["value"])
+        assert layers._selected(table, "quantity", "no such quantity", wanted) is None
+    outside = layers._selected(table, "quantity", "heave", wanted)
+    assert outside["value"] is not b["value"] and outside["value"].flags.writeable
+
+
+def test_nested_blocks_keep_the_outer_cache():
+    table = read_experiment(DATA / "wigley-III_fn-0.200_journee1992.csv").data
+    wanted = {"value": float}
+    with layers.cached_selections():
+        outer = layers._selected(table, "quantity", "pitch", wanted)
+        with layers.cached_selections():
+            inner = layers._selected(table, "quantity", "pitch", wanted)
+        after = layers._selected(table, "quantity", "pitch", wanted)
+    assert inner["value"] is outer["value"] is after["value"]
