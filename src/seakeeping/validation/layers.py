@@ -405,13 +405,33 @@ def point_metrics(x, measured, computed, *, phase: bool = False, curve_x=None, c
     return out
 
 
+def _group_codes(frame: pd.DataFrame, keys: Sequence[str]) -> np.ndarray:
+    """``frame.groupby(keys, sort=False).ngroup()`` as a numpy int array, from one ``pd.factorize``
+    per key (what groupby itself does) and the first-seen numbering of the combined codes, without
+    groupby's machinery (~1 ms a call; ~0.1 ms here). -1 on rows with a missing key."""
+    combined = np.zeros(len(frame), dtype=np.int64)
+    missing = np.zeros(len(frame), dtype=bool)
+    for key in keys:
+        codes, uniques = pd.factorize(frame[key].to_numpy(), sort=False, use_na_sentinel=True)
+        missing |= codes < 0
+        combined = combined * max(len(uniques), 1) + codes  # mixed radix: distinct per combination
+    out = np.full(len(frame), -1, dtype=np.int64)
+    valid = np.flatnonzero(~missing)
+    if valid.size:
+        _, first, inverse = np.unique(combined[valid], return_index=True, return_inverse=True)
+        rank = np.empty(first.size, dtype=np.int64)
+        rank[np.argsort(first, kind="stable")] = np.arange(first.size)  # groups numbered as first seen
+        out[valid] = rank[inverse.ravel()]
+    return out
+
+
 def group_rows(frame: pd.DataFrame, keys: Sequence[str]) -> list[np.ndarray]:
     """The row positions of each group of ``frame.groupby(keys, sort=False)``: groups in first-seen
     order, rows in table order, rows with a missing key left out (as groupby does), as numpy slices
     of one stable sort (a pandas frame per group cost ~1 ms; the method comparison has ~10^4 groups)."""
     if not len(frame):
         return []
-    codes = frame.groupby(list(keys), sort=False).ngroup().to_numpy()
+    codes = _group_codes(frame, keys)
     kept = np.flatnonzero(codes >= 0)
     order = kept[np.argsort(codes[kept], kind="stable")]
     return np.split(order, np.flatnonzero(np.diff(codes[order])) + 1) if order.size else []

@@ -1,10 +1,16 @@
-"""layers.cached_selections: the measured rows selected once per data table give the same points.
+"""The layers' cheaper code paths give the old paths' results.
+
+layers.cached_selections: the measured rows selected once per data table give the same points.
 
 method_comparison scores every combination of methods against the same measurements; inside
 :func:`seakeeping.validation.layers.cached_selections` the selections of measured rows are made
 once per table. Checked here on the shipped Journée (1992) Wigley III files: the points are equal
 (exactly) with and without the cache, the cached arrays are read-only and each call gets its own
 dict, another table object is selected afresh, and nothing is kept after the block.
+
+layers._group_codes (group_rows without pandas groupby): the numbers of
+``groupby(keys, sort=False).ngroup()`` (missing keys -1) on random tables with missing keys,
+-0.0 beside 0.0 and every prefix of the metric keys.
 """
 
 from __future__ import annotations
@@ -83,3 +89,23 @@ def test_nested_blocks_keep_the_outer_cache():
             inner = layers._selected(table, "quantity", "pitch", wanted)
         after = layers._selected(table, "quantity", "pitch", wanted)
     assert inner["value"] is outer["value"] is after["value"]
+
+
+def test_group_codes_are_groupby_ngroup():
+    rng = np.random.default_rng(9)
+    for _ in range(200):
+        n = int(rng.integers(1, 60))
+        frame = pd.DataFrame({
+            "layer": rng.choice(["radiation", "excitation", "motions", None], n, p=[0.3, 0.3, 0.3, 0.1]),
+            "hull": rng.choice(["wigley-I", "wigley-III"], n),
+            "froude": rng.choice([0.2, 0.3, 0.4, np.nan, -0.0, 0.0], n),
+            "quantity": rng.choice(["A33", "B33", "heave", "pitch_phase"], n)})
+        keys = ["layer", "hull", "froude", "quantity"][: int(rng.integers(1, 5))]
+        expected = frame.groupby(keys, sort=False).ngroup().to_numpy(dtype=float)  # NaN: a missing key
+        expected = np.where(np.isnan(expected), -1, expected).astype(int)
+        assert np.array_equal(layers._group_codes(frame, keys), expected)
+
+
+def test_group_rows_of_an_empty_table_and_of_all_missing_keys():
+    assert layers.group_rows(pd.DataFrame({"a": []}), ["a"]) == []
+    assert layers.group_rows(pd.DataFrame({"a": [None, None]}), ["a"]) == []
