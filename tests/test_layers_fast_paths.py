@@ -109,3 +109,21 @@ def test_group_codes_are_groupby_ngroup():
 def test_group_rows_of_an_empty_table_and_of_all_missing_keys():
     assert layers.group_rows(pd.DataFrame({"a": []}), ["a"]) == []
     assert layers.group_rows(pd.DataFrame({"a": [None, None]}), ["a"]) == []
+
+
+def test_added_resistance_points_are_the_filtered_rows():
+    from seakeeping.validation.method_comparison import added_resistance_points
+
+    motions = read_experiment(DATA / "wigley-III_fn-0.200_journee1992.csv")
+    rows = motions.data[motions.data["quantity"] == "added_resistance"]  # the selection as it was written before
+    assert len(rows)
+    raos = _raos()
+    x = rows["wavelength_over_L"].to_numpy(float)
+    value, inside = layers._interp(x, raos["wavelength_over_L"].to_numpy(float), raos["added_resistance"].to_numpy(float))
+    expected = layers._frame("motions", motions.hull, motions.froude, "added_resistance", x,
+                             rows["value"].to_numpy(float), value, inside, rows["suspect"],
+                             rows["wave_amplitude_m"].to_numpy(float), rows["source_ref"].to_numpy())
+    pd.testing.assert_frame_equal(added_resistance_points(raos, motions), expected, check_exact=True)
+    with layers.cached_selections():
+        added_resistance_points(raos, motions)
+        pd.testing.assert_frame_equal(added_resistance_points(raos, motions), expected, check_exact=True)

@@ -188,15 +188,16 @@ def added_resistance_points(raos: pd.DataFrame, experiment) -> pd.DataFrame:
     Points of quantity ``added_resistance`` in layer ``motions`` (the free model's runs;
     :data:`~seakeeping.validation.layers.POINT_COLUMNS`), built like :func:`~seakeeping.validation.layers.motion_points`; empty when either side lacks it.
     """
-    rows = experiment.data[experiment.data["quantity"] == "added_resistance"]
-    if rows.empty or "added_resistance" not in raos.columns:
+    # the rows as motion_points selects them (once per data table inside compare_methods)
+    rows = layers._selected(experiment.data, "quantity", "added_resistance", layers._WAVE_COLUMNS)
+    if rows is None or "added_resistance" not in raos.columns:
         return pd.DataFrame(columns=list(layers.POINT_COLUMNS))
-    x = rows["wavelength_over_L"].to_numpy(float)
+    x = rows["wavelength_over_L"]
     value, inside = layers._interp(x, raos["wavelength_over_L"].to_numpy(float),
                                    raos["added_resistance"].to_numpy(float))
     return layers._frame("motions", experiment.hull, experiment.froude, "added_resistance", x,
-                         rows["value"].to_numpy(float), value, inside, rows["suspect"],
-                         rows["wave_amplitude_m"].to_numpy(float), rows["source_ref"].to_numpy())
+                         rows["value"], value, inside, rows["suspect"], rows["wave_amplitude_m"],
+                         rows["source_ref"])
 
 
 def case_metrics(case: ComparisonCase, *, radiation: pd.DataFrame | None, coefficients: pd.DataFrame,
