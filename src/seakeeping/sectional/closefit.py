@@ -60,6 +60,9 @@ mapping, Ursell–Tasai potentials).
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
+import copy
 import logging
 import warnings
 from dataclasses import dataclass, field
@@ -433,6 +436,55 @@ def close_fit_contour(form: CloseFitForm, n: int = 50) -> tuple[np.ndarray, np.n
     return b @ sx.T, b @ cy.T
 
 
+#: The close fits kept while :func:`cached_close_fits` is active (None: not kept).
+_FITS: contextvars.ContextVar[dict | None] = contextvars.ContextVar("close_fits", default=None)
+
+
+@contextlib.contextmanager
+def cached_close_fits():
+    """While active (a ``with`` block, or as a decorator), :func:`close_fit_coefficients` fits the
+    conformal maps of a set of sections once and reuses them for every later call on equal inputs
+    (the same contours, B, T, A and N, compared exactly): the fit depends on the geometry alone,
+    not on the frequencies, so a caller that solves the same sections at several frequency grids
+    (``method_comparison``: the wave and the forced-oscillation frequencies of every Froude number
+    of a hull) fits them once. Each call gets its own deep copy of the fit. Nested use keeps the
+    outer cache."""
+    if _FITS.get() is not None:
+        yield
+        return
+    token = _FITS.set({})
+    try:
+        yield
+    finally:
+        _FITS.reset(token)
+
+
+def _fit_key(contours, beam, draft, area, n_params) -> tuple:
+    """The exact content of :func:`close_fit`'s inputs, as a dict key."""
+    arrays = [np.asarray(a, dtype=float) for a in (beam, draft, area)]
+    parts: list = [n_params, *((a.shape, a.tobytes()) for a in arrays)]
+    for y, depth in contours:
+        y, depth = np.asarray(y, dtype=float), np.asarray(depth, dtype=float)
+        parts.append((y.shape, y.tobytes(), depth.shape, depth.tobytes()))
+    return tuple(parts)
+
+
+def _close_fit_once(contours, beam, draft, area, n_params) -> CloseFitForm:
+    """:func:`close_fit`, from the cache of :func:`cached_close_fits` when one is active."""
+    cache = _FITS.get()
+    if cache is None:
+        return close_fit(contours, beam, draft, area, n_params=n_params)
+    try:
+        key = _fit_key(contours, beam, draft, area, n_params)
+        hash(key)
+    except (TypeError, ValueError):  # inputs close_fit itself rejects: let it say why
+        return close_fit(contours, beam, draft, area, n_params=n_params)
+    form = cache.get(key)
+    if form is None:
+        form = cache[key] = close_fit(contours, beam, draft, area, n_params=n_params)
+    return copy.deepcopy(form)
+
+
 def close_fit_coefficients(contours, beam, draft, area, omega, *, rho: float = 1025.0,
                            g: float = 9.81, terms: int = 7, n_params: int = 10) -> SectionCoefficients:
     """Heave added mass and damping per unit length of close-fit sections (Ursell–Tasai).
@@ -465,7 +517,7 @@ def close_fit_coefficients(contours, beam, draft, area, omega, *, rho: float = 1
     """
     terms = _check_inputs(rho, g, terms)
     w = _frequencies(omega)
-    form = close_fit(contours, beam, draft, area, n_params=n_params)
+    form = _close_fit_once(contours, beam, draft, area, n_params)  # close_fit (cached_close_fits)
     shape = (form.coefficients.shape[0], w.size)
     out = {key: np.zeros(shape) for key in ("a33", "b33", "abar", "res")}
     ok = ~form.degenerate

@@ -58,6 +58,7 @@ import numpy as np
 import pandas as pd
 
 from seakeeping.conventions import COEFFICIENT_NAMES, fn_tag, froude_speed, omega_sqrt_length_over_g
+from seakeeping.sectional.closefit import cached_close_fits
 from seakeeping.tools.frames import without_attrs
 from seakeeping.validation import layers
 
@@ -252,6 +253,7 @@ def _wave_layers(case: ComparisonCase, coefficients: pd.DataFrame, raos: pd.Data
 
 
 @layers.cached_selections()  # the measured rows selected once per data table, not per combination
+@cached_close_fits()  # a hull's close-fit maps fitted once, not per Froude number and frequency grid
 def compare_methods(cases: Sequence[ComparisonCase], *, section_methods: Sequence[str] | None = None,
                     theories: Sequence[str] | None = None, excitations: Sequence[str] | None = None,
                     g: float = 9.81, terms: int = 7, transom: bool = True, mapping_terms: int = 10,
