@@ -72,6 +72,9 @@ References
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
+import copy
 import warnings
 from dataclasses import dataclass, field
 
@@ -386,6 +389,53 @@ def pressure_integration_wave_terms(sections, wavenumber, *, kg, rho=1000.0, g=9
     attenuation = np.where(has_beam[:, None], fk / (rho * g * np.where(has_beam, beam, 1.0))[:, None],
                            np.exp(-np.outer(centroid_depth, k)))
     return IncidentWaveTerms(fk, attenuation, lever, _doubtful_contours(sections, area, has_beam, attenuation, k))
+
+
+#: The pressure-integration wave terms kept while :func:`cached_wave_terms` is active (None: not kept).
+_WAVE_TERMS: contextvars.ContextVar[dict | None] = contextvars.ContextVar("wave_terms", default=None)
+
+
+@contextlib.contextmanager
+def cached_wave_terms():
+    """While active (a ``with`` block, or as a decorator), the motions' pressure-integration wave
+    terms (:func:`pressure_integration_wave_terms`) are computed once per input and reused for
+    every later call on equal inputs (the same sections' contours, B, A, wave numbers, KG, rho
+    and g, compared exactly): they depend on the hull and the wave frequencies, not on the speed,
+    the theory or the sectional method, so a caller that computes one hull at several of those
+    (the reconstruction band: every variant at every speed; method_comparison: every
+    combination) computes them once. Each call gets its own deep copy, and its warnings again.
+    Nested use keeps the outer cache."""
+    if _WAVE_TERMS.get() is not None:
+        yield
+        return
+    token = _WAVE_TERMS.set({})
+    try:
+        yield
+    finally:
+        _WAVE_TERMS.reset(token)
+
+
+def _wave_terms_key(sections, wavenumber, kg, rho, g) -> tuple:
+    """The exact content of what :func:`pressure_integration_wave_terms` reads, as a dict key."""
+    arrays = [np.asarray(a, dtype=float) for a in (sections.waterlines, sections.half_breadths, sections.beam,
+                                                   sections.area, sections.x, sections.number, wavenumber)]
+    return (*((a.shape, a.tobytes()) for a in arrays), float(sections.design_draft), float(kg), float(rho), float(g))
+
+
+def pressure_integration_once(sections, wavenumber, *, kg, rho=1000.0, g=9.81) -> IncidentWaveTerms:
+    """:func:`pressure_integration_wave_terms`, from the cache of :func:`cached_wave_terms` when
+    one is active (its GeometryWarnings raised again on a reuse)."""
+    cache = _WAVE_TERMS.get()
+    if cache is None or sections.half_breadths is None or sections.waterlines is None:
+        return pressure_integration_wave_terms(sections, wavenumber, kg=kg, rho=rho, g=g)
+    key = _wave_terms_key(sections, wavenumber, kg, rho, g)
+    terms = cache.get(key)
+    if terms is None:
+        terms = cache[key] = pressure_integration_wave_terms(sections, wavenumber, kg=kg, rho=rho, g=g)
+    else:
+        for d in terms.diagnostics:
+            warnings.warn(d.message, GeometryWarning, stacklevel=2)
+    return copy.deepcopy(terms)
 
 
 def _doubtful_contours(sections, area, has_beam, attenuation, k) -> list[Diagnostic]:

@@ -62,7 +62,7 @@ from seakeeping.tools.frames import without_attrs
 from .added_resistance import ShortWave, gerritsma_beukelman
 from .coefficients import (COEFFICIENT_NAMES, RESTORING_NAMES, Theory, integration_weights, speed_in_formulas,
                            transom_index)
-from .excitation import EXCITATIONS, pressure_integration_wave_terms
+from .excitation import EXCITATIONS, pressure_integration_once
 from .response import COEFFICIENT_UNITS, heave_pitch_response
 
 logger = logging.getLogger(__name__)
@@ -321,7 +321,7 @@ def _response(geometry: HullGeometry, a33: np.ndarray, b33: np.ndarray, sectiona
 
     xi = np.asarray(secs.x, dtype=float) - lcg_m
     weights = integration_weights(xi)  # one quadrature for the response and the added resistance
-    wave = (pressure_integration_wave_terms(secs, k, kg=kg, rho=rho, g=g)
+    wave = (pressure_integration_once(secs, k, kg=kg, rho=rho, g=g)  # (excitation.cached_wave_terms)
             if excitation == "pressure_integration" else None)
     if wave is not None:
         diagnostics += wave.diagnostics

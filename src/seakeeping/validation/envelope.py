@@ -71,27 +71,29 @@ def reconstruction_raos(variants, *, froudes: Sequence[float], omega, kyy: float
     ``.attrs["variant"]`` and ``.attrs["diagnostics"]``
     """
     from seakeeping.strip import compute_motions
+    from seakeeping.strip.excitation import cached_wave_terms
 
     out: dict[float, list[pd.DataFrame]] = {float(fn): [] for fn in froudes}
-    for variant in variants:
-        if not variant.accepted:
-            continue
-        with warnings.catch_warnings():
-            # the Froude-number and Lewis warnings are the shipped table's too, reported there
-            warnings.simplefilter("ignore")
-            # the sections and hydrostatics do not depend on the speed: cut once per variant
-            # (compute_motions would cut the same sections again for every Froude number)
-            # (and the variant's check cut them already: reused when it cut as many at this rho)
-            geometry = variant.hull_geometry(n_sections, rho)
-            for fn in froudes:
-                result = compute_motions(geometry, froude=fn, omega=omega, kyy=kyy, kg=kg, lcg=lcg,
-                                         mass=mass, rho=rho, g=g, theory=theory,
-                                         transom=transom, terms=terms, length=length, excitation=excitation,
-                                         section_method=section_method, mapping_terms=mapping_terms,
-                                         frank_segments=frank_segments)
-                raos = result.raos
-                raos.attrs["variant"] = variant.name
-                out[float(fn)].append(raos)
+    with cached_wave_terms():  # a variant's pressure-integration wave terms once, not once per speed
+        for variant in variants:
+            if not variant.accepted:
+                continue
+            with warnings.catch_warnings():
+                # the Froude-number and Lewis warnings are the shipped table's too, reported there
+                warnings.simplefilter("ignore")
+                # the sections and hydrostatics do not depend on the speed: cut once per variant
+                # (compute_motions would cut the same sections again for every Froude number)
+                # (and the variant's check cut them already: reused when it cut as many at this rho)
+                geometry = variant.hull_geometry(n_sections, rho)
+                for fn in froudes:
+                    result = compute_motions(geometry, froude=fn, omega=omega, kyy=kyy, kg=kg, lcg=lcg,
+                                             mass=mass, rho=rho, g=g, theory=theory,
+                                             transom=transom, terms=terms, length=length, excitation=excitation,
+                                             section_method=section_method, mapping_terms=mapping_terms,
+                                             frank_segments=frank_segments)
+                    raos = result.raos
+                    raos.attrs["variant"] = variant.name
+                    out[float(fn)].append(raos)
     return out
 
 

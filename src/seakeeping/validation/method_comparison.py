@@ -59,6 +59,7 @@ import pandas as pd
 
 from seakeeping.conventions import COEFFICIENT_NAMES, fn_tag, froude_speed, omega_sqrt_length_over_g
 from seakeeping.sectional.closefit import cached_close_fits
+from seakeeping.strip.excitation import cached_wave_terms
 from seakeeping.tools.frames import without_attrs
 from seakeeping.validation import layers
 
@@ -254,6 +255,7 @@ def _wave_layers(case: ComparisonCase, coefficients: pd.DataFrame, raos: pd.Data
 
 @layers.cached_selections()  # the measured rows selected once per data table, not per combination
 @cached_close_fits()  # a hull's close-fit maps fitted once, not per Froude number and frequency grid
+@cached_wave_terms()  # a case's pressure-integration wave terms once, not per method and theory
 def compare_methods(cases: Sequence[ComparisonCase], *, section_methods: Sequence[str] | None = None,
                     theories: Sequence[str] | None = None, excitations: Sequence[str] | None = None,
                     g: float = 9.81, terms: int = 7, transom: bool = True, mapping_terms: int = 10,
