@@ -127,3 +127,32 @@ def test_added_resistance_points_are_the_filtered_rows():
     with layers.cached_selections():
         added_resistance_points(raos, motions)
         pd.testing.assert_frame_equal(added_resistance_points(raos, motions), expected, check_exact=True)
+
+
+def _clusters_before(x):
+    """layers._clusters as it was (numpy scalars), the reference of the faster loop."""
+    order = np.argsort(x)
+    labels = np.empty(x.size, dtype=int)
+    label, last = 0, None
+    for i in order:
+        if last is not None and x[i] > last * (1 + layers.REPEAT_TOLERANCE):
+            label += 1
+        labels[i] = label
+        last = x[i] if last is None or x[i] > last * (1 + layers.REPEAT_TOLERANCE) else last
+    return labels
+
+
+def test_clusters_and_their_means_are_the_masked_means():
+    rng = np.random.default_rng(21)
+    for _ in range(300):
+        n = int(rng.integers(1, 40))
+        # abscissae with repeats closer than REPEAT_TOLERANCE, exact duplicates and spread values
+        # (1 to n/3 distinct values: clusters of up to 40 points, past numpy's 8-element pairwise blocks)
+        base = rng.choice(rng.uniform(0.2, 3.0, int(rng.integers(1, max(1, n // 3) + 1))), n)
+        x = base * (1 + rng.choice([0.0, 0.3, 0.9, 3.0], n) * layers.REPEAT_TOLERANCE)
+        m = rng.normal(size=n) * 10.0 ** rng.integers(-3, 4)
+        labels = layers._clusters(x)
+        assert np.array_equal(labels, _clusters_before(x))
+        means, xs = layers._cluster_means(labels, m, x)
+        assert np.array_equal(means, np.array([m[labels == j].mean() for j in range(labels.max() + 1)]))
+        assert np.array_equal(xs, np.array([x[labels == j].mean() for j in range(labels.max() + 1)]))

@@ -347,12 +347,25 @@ def _clusters(x: np.ndarray) -> np.ndarray:
     order = np.argsort(x)
     labels = np.empty(x.size, dtype=int)
     label, last = 0, None
-    for i in order:
-        if last is not None and x[i] > last * (1 + REPEAT_TOLERANCE):
+    values = x.tolist()  # Python floats: the same IEEE arithmetic as numpy's scalars, ~5 times faster
+    for i in order.tolist():
+        if last is not None and values[i] > last * (1 + REPEAT_TOLERANCE):
             label += 1
         labels[i] = label
-        last = x[i] if last is None or x[i] > last * (1 + REPEAT_TOLERANCE) else last
+        last = values[i] if last is None or values[i] > last * (1 + REPEAT_TOLERANCE) else last
     return labels
+
+
+def _cluster_means(labels: np.ndarray, *values: np.ndarray) -> list[np.ndarray]:
+    """Per cluster j = 0 ... labels.max() the mean of each of ``values``: the numbers of
+    ``np.array([v[labels == j].mean() for j in ...])`` (the same elements, in the same order,
+    summed by the same ``np.add.reduce`` and divided by their count), without a mask and a
+    ``mean`` call per cluster."""
+    order = np.argsort(labels, kind="stable")  # each cluster's elements in table order, as the masks give them
+    counts = np.bincount(labels)
+    bounds = np.cumsum(counts)[:-1]
+    return [np.array([np.add.reduce(part) for part in np.split(np.asarray(v)[order], bounds)]) / counts
+            for v in values]
 
 
 def point_metrics(x, measured, computed, *, phase: bool = False, curve_x=None, curve_y=None,
@@ -386,8 +399,7 @@ def point_metrics(x, measured, computed, *, phase: bool = False, curve_x=None, c
         if far.any():
             out.update(departure_x_low=float(x[big][far].min()), departure_x_high=float(x[big][far].max()))
     labels = _clusters(x)
-    means = np.array([m[labels == j].mean() for j in range(labels.max() + 1)])
-    xs = np.array([x[labels == j].mean() for j in range(labels.max() + 1)])
+    means, xs = _cluster_means(labels, m, x)
     j = int(np.argmax(size(means)))
     peak_m, x_m = float(means[j]), float(xs[j])
     if curve_x is not None and len(curve_x):
