@@ -57,11 +57,12 @@ from seakeeping.geometry import OffsetTable, Sections, read_offsets
 from seakeeping.geometry.results import HullGeometry, hull_geometry
 from seakeeping.sectional import lewis
 from seakeeping.sectional.methods import check_section_method, section_coefficients
+from seakeeping.tools.frames import without_attrs
 
 from .added_resistance import ShortWave, gerritsma_beukelman
 from .coefficients import (COEFFICIENT_NAMES, RESTORING_NAMES, Theory, integration_weights, speed_in_formulas,
                            transom_index)
-from .excitation import EXCITATIONS, pressure_integration_wave_terms
+from .excitation import EXCITATIONS, pressure_integration_once
 from .response import COEFFICIENT_UNITS, heave_pitch_response
 
 logger = logging.getLogger(__name__)
@@ -320,7 +321,7 @@ def _response(geometry: HullGeometry, a33: np.ndarray, b33: np.ndarray, sectiona
 
     xi = np.asarray(secs.x, dtype=float) - lcg_m
     weights = integration_weights(xi)  # one quadrature for the response and the added resistance
-    wave = (pressure_integration_wave_terms(secs, k, kg=kg, rho=rho, g=g)
+    wave = (pressure_integration_once(secs, k, kg=kg, rho=rho, g=g)  # (excitation.cached_wave_terms)
             if excitation == "pressure_integration" else None)
     if wave is not None:
         diagnostics += wave.diagnostics
@@ -520,6 +521,7 @@ def _sorted_by_section_and_omega(table: pd.DataFrame) -> bool:
 
 def _sectional_arrays(sectional: pd.DataFrame, secs: Sections, w0, we) -> tuple[np.ndarray, np.ndarray]:
     """(a33, b33) of shape (sections, frequencies) from a :func:`sectional_table`, checked."""
+    sectional = without_attrs(sectional)  # the numbers: pandas would deep-copy its diagnostics into every column
     missing = [c for c in SECTIONAL_COLUMNS if c not in sectional.columns]
     if missing:
         raise ValueError(f"sectional table lacks column(s) {missing}; expected {list(SECTIONAL_COLUMNS)}")

@@ -23,6 +23,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from seakeeping.tools.frames import without_attrs
+
 logger = logging.getLogger(__name__)
 
 #: The quantities of the band (RAO table columns) and the envelope's columns.
@@ -69,27 +71,29 @@ def reconstruction_raos(variants, *, froudes: Sequence[float], omega, kyy: float
     ``.attrs["variant"]`` and ``.attrs["diagnostics"]``
     """
     from seakeeping.strip import compute_motions
+    from seakeeping.strip.excitation import cached_wave_terms
 
     out: dict[float, list[pd.DataFrame]] = {float(fn): [] for fn in froudes}
-    for variant in variants:
-        if not variant.accepted:
-            continue
-        with warnings.catch_warnings():
-            # the Froude-number and Lewis warnings are the shipped table's too, reported there
-            warnings.simplefilter("ignore")
-            # the sections and hydrostatics do not depend on the speed: cut once per variant
-            # (compute_motions would cut the same sections again for every Froude number)
-            # (and the variant's check cut them already: reused when it cut as many at this rho)
-            geometry = variant.hull_geometry(n_sections, rho)
-            for fn in froudes:
-                result = compute_motions(geometry, froude=fn, omega=omega, kyy=kyy, kg=kg, lcg=lcg,
-                                         mass=mass, rho=rho, g=g, theory=theory,
-                                         transom=transom, terms=terms, length=length, excitation=excitation,
-                                         section_method=section_method, mapping_terms=mapping_terms,
-                                         frank_segments=frank_segments)
-                raos = result.raos
-                raos.attrs["variant"] = variant.name
-                out[float(fn)].append(raos)
+    with cached_wave_terms():  # a variant's pressure-integration wave terms once, not once per speed
+        for variant in variants:
+            if not variant.accepted:
+                continue
+            with warnings.catch_warnings():
+                # the Froude-number and Lewis warnings are the shipped table's too, reported there
+                warnings.simplefilter("ignore")
+                # the sections and hydrostatics do not depend on the speed: cut once per variant
+                # (compute_motions would cut the same sections again for every Froude number)
+                # (and the variant's check cut them already: reused when it cut as many at this rho)
+                geometry = variant.hull_geometry(n_sections, rho)
+                for fn in froudes:
+                    result = compute_motions(geometry, froude=fn, omega=omega, kyy=kyy, kg=kg, lcg=lcg,
+                                             mass=mass, rho=rho, g=g, theory=theory,
+                                             transom=transom, terms=terms, length=length, excitation=excitation,
+                                             section_method=section_method, mapping_terms=mapping_terms,
+                                             frank_segments=frank_segments)
+                    raos = result.raos
+                    raos.attrs["variant"] = variant.name
+                    out[float(fn)].append(raos)
     return out
 
 
@@ -103,6 +107,7 @@ def rao_envelope(shipped: pd.DataFrame, variants: Sequence[pd.DataFrame]) -> pd.
     stacks = {q: [shipped[q].to_numpy(dtype=float)] for q in BAND_QUANTITIES}
     for n, table in enumerate(variants):
         name = table.attrs.get("variant", f"#{n}")
+        table = without_attrs(table)  # its diagnostics are not deep-copied into every column read
         missing = [c for c in ("omega", *BAND_QUANTITIES) if c not in table.columns]
         if missing:
             raise ValueError(f"RAO table of variant {name} lacks column(s) {missing}")
@@ -125,6 +130,7 @@ def rao_envelope(shipped: pd.DataFrame, variants: Sequence[pd.DataFrame]) -> pd.
 def curve_numbers(raos: pd.DataFrame, at_hz: float = HEAVE_AT_HZ) -> dict[str, float]:
     """Heave and pitch peaks (maxima over the computed frequencies) [-] and heave at ``at_hz``
     [Hz] (linear interpolation; NaN outside the table's range) of one RAO table."""
+    raos = without_attrs(raos)  # its diagnostics are not deep-copied into every column read
     f = raos["frequency_hz"].to_numpy(dtype=float)
     heave = raos["heave"].to_numpy(dtype=float)
     inside = f.min() <= at_hz <= f.max()

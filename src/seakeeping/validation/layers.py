@@ -48,6 +48,8 @@ References
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import logging
 import math
 from collections.abc import Sequence
@@ -156,10 +158,50 @@ def _phase_frame(layer, hull, froude, quantity, rows: pd.DataFrame, x, x_curve, 
                     rows["wave_amplitude_m"][has], rows["source_ref"][has], phase=True)
 
 
+#: The selections of measured rows kept while :func:`cached_selections` is active (None: not kept).
+_SELECTIONS: contextvars.ContextVar[dict | None] = contextvars.ContextVar("layer_selections", default=None)
+
+
+@contextlib.contextmanager
+def cached_selections():
+    """While active (a ``with`` block, or as a decorator), each selection of measured rows that
+    :func:`radiation_points`, :func:`excitation_points` and :func:`motion_points` make is computed
+    once per data table and reused: a caller that scores many computed curves against the same
+    measurements (``method_comparison``: every combination of methods on every case) selects
+    them once, not once per combination. The data tables must not change inside the block (the
+    selections are keyed on the table object); the cached arrays are read-only and every call gets
+    its own dict of them. Nested use keeps the outer cache."""
+    if _SELECTIONS.get() is not None:
+        yield
+        return
+    token = _SELECTIONS.set({})
+    try:
+        yield
+    finally:
+        _SELECTIONS.reset(token)
+
+
 def _selected(table: pd.DataFrame, column: str, value: str, wanted: dict) -> dict | None:
     """The rows of ``table`` whose ``column`` equals ``value`` as numpy arrays, one per ``wanted``
     column name -> dtype (None: as stored), each converted on the whole column and then masked
-    (as ``table[mask][name].to_numpy(dtype)``, without a frame per selection); None if no row."""
+    (as ``table[mask][name].to_numpy(dtype)``, without a frame per selection); None if no row.
+    Inside :func:`cached_selections`, computed once per (table, column, value, wanted)."""
+    cache = _SELECTIONS.get()
+    if cache is None:
+        return _select(table, column, value, wanted)
+    key = (id(table), column, value, tuple(wanted.items()))
+    hit = cache.get(key)
+    if hit is None or hit[0] is not table:  # the entry keeps its table alive: its id is not reused
+        rows = _select(table, column, value, wanted)
+        if rows is not None:
+            for array in rows.values():
+                array.setflags(write=False)
+        hit = cache[key] = (table, rows)
+    return None if hit[1] is None else dict(hit[1])
+
+
+def _select(table: pd.DataFrame, column: str, value: str, wanted: dict) -> dict | None:
+    """:func:`_selected` without the cache."""
     mask = (table[column] == value).to_numpy()
     if not mask.any():
         return None
@@ -305,12 +347,25 @@ def _clusters(x: np.ndarray) -> np.ndarray:
     order = np.argsort(x)
     labels = np.empty(x.size, dtype=int)
     label, last = 0, None
-    for i in order:
-        if last is not None and x[i] > last * (1 + REPEAT_TOLERANCE):
+    values = x.tolist()  # Python floats: the same IEEE arithmetic as numpy's scalars, ~5 times faster
+    for i in order.tolist():
+        if last is not None and values[i] > last * (1 + REPEAT_TOLERANCE):
             label += 1
         labels[i] = label
-        last = x[i] if last is None or x[i] > last * (1 + REPEAT_TOLERANCE) else last
+        last = values[i] if last is None or values[i] > last * (1 + REPEAT_TOLERANCE) else last
     return labels
+
+
+def _cluster_means(labels: np.ndarray, *values: np.ndarray) -> list[np.ndarray]:
+    """Per cluster j = 0 ... labels.max() the mean of each of ``values``: the numbers of
+    ``np.array([v[labels == j].mean() for j in ...])`` (the same elements, in the same order,
+    summed by the same ``np.add.reduce`` and divided by their count), without a mask and a
+    ``mean`` call per cluster."""
+    order = np.argsort(labels, kind="stable")  # each cluster's elements in table order, as the masks give them
+    counts = np.bincount(labels)
+    bounds = np.cumsum(counts)[:-1]
+    return [np.array([np.add.reduce(part) for part in np.split(np.asarray(v)[order], bounds)]) / counts
+            for v in values]
 
 
 def point_metrics(x, measured, computed, *, phase: bool = False, curve_x=None, curve_y=None,
@@ -344,8 +399,7 @@ def point_metrics(x, measured, computed, *, phase: bool = False, curve_x=None, c
         if far.any():
             out.update(departure_x_low=float(x[big][far].min()), departure_x_high=float(x[big][far].max()))
     labels = _clusters(x)
-    means = np.array([m[labels == j].mean() for j in range(labels.max() + 1)])
-    xs = np.array([x[labels == j].mean() for j in range(labels.max() + 1)])
+    means, xs = _cluster_means(labels, m, x)
     j = int(np.argmax(size(means)))
     peak_m, x_m = float(means[j]), float(xs[j])
     if curve_x is not None and len(curve_x):
@@ -363,13 +417,33 @@ def point_metrics(x, measured, computed, *, phase: bool = False, curve_x=None, c
     return out
 
 
+def _group_codes(frame: pd.DataFrame, keys: Sequence[str]) -> np.ndarray:
+    """``frame.groupby(keys, sort=False).ngroup()`` as a numpy int array, from one ``pd.factorize``
+    per key (what groupby itself does) and the first-seen numbering of the combined codes, without
+    groupby's machinery (~1 ms a call; ~0.1 ms here). -1 on rows with a missing key."""
+    combined = np.zeros(len(frame), dtype=np.int64)
+    missing = np.zeros(len(frame), dtype=bool)
+    for key in keys:
+        codes, uniques = pd.factorize(frame[key].to_numpy(), sort=False, use_na_sentinel=True)
+        missing |= codes < 0
+        combined = combined * max(len(uniques), 1) + codes  # mixed radix: distinct per combination
+    out = np.full(len(frame), -1, dtype=np.int64)
+    valid = np.flatnonzero(~missing)
+    if valid.size:
+        _, first, inverse = np.unique(combined[valid], return_index=True, return_inverse=True)
+        rank = np.empty(first.size, dtype=np.int64)
+        rank[np.argsort(first, kind="stable")] = np.arange(first.size)  # groups numbered as first seen
+        out[valid] = rank[inverse.ravel()]
+    return out
+
+
 def group_rows(frame: pd.DataFrame, keys: Sequence[str]) -> list[np.ndarray]:
     """The row positions of each group of ``frame.groupby(keys, sort=False)``: groups in first-seen
     order, rows in table order, rows with a missing key left out (as groupby does), as numpy slices
     of one stable sort (a pandas frame per group cost ~1 ms; the method comparison has ~10^4 groups)."""
     if not len(frame):
         return []
-    codes = frame.groupby(list(keys), sort=False).ngroup().to_numpy()
+    codes = _group_codes(frame, keys)
     kept = np.flatnonzero(codes >= 0)
     order = kept[np.argsort(codes[kept], kind="stable")]
     return np.split(order, np.flatnonzero(np.diff(codes[order])) + 1) if order.size else []

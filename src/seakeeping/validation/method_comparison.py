@@ -58,6 +58,9 @@ import numpy as np
 import pandas as pd
 
 from seakeeping.conventions import COEFFICIENT_NAMES, fn_tag, froude_speed, omega_sqrt_length_over_g
+from seakeeping.sectional.closefit import cached_close_fits
+from seakeeping.strip.excitation import cached_wave_terms
+from seakeeping.tools.frames import without_attrs
 from seakeeping.validation import layers
 
 logger = logging.getLogger(__name__)
@@ -187,15 +190,16 @@ def added_resistance_points(raos: pd.DataFrame, experiment) -> pd.DataFrame:
     Points of quantity ``added_resistance`` in layer ``motions`` (the free model's runs;
     :data:`~seakeeping.validation.layers.POINT_COLUMNS`), built like :func:`~seakeeping.validation.layers.motion_points`; empty when either side lacks it.
     """
-    rows = experiment.data[experiment.data["quantity"] == "added_resistance"]
-    if rows.empty or "added_resistance" not in raos.columns:
+    # the rows as motion_points selects them (once per data table inside compare_methods)
+    rows = layers._selected(experiment.data, "quantity", "added_resistance", layers._WAVE_COLUMNS)
+    if rows is None or "added_resistance" not in raos.columns:
         return pd.DataFrame(columns=list(layers.POINT_COLUMNS))
-    x = rows["wavelength_over_L"].to_numpy(float)
+    x = rows["wavelength_over_L"]
     value, inside = layers._interp(x, raos["wavelength_over_L"].to_numpy(float),
                                    raos["added_resistance"].to_numpy(float))
     return layers._frame("motions", experiment.hull, experiment.froude, "added_resistance", x,
-                         rows["value"].to_numpy(float), value, inside, rows["suspect"],
-                         rows["wave_amplitude_m"].to_numpy(float), rows["source_ref"].to_numpy())
+                         rows["value"], value, inside, rows["suspect"], rows["wave_amplitude_m"],
+                         rows["source_ref"])
 
 
 def case_metrics(case: ComparisonCase, *, radiation: pd.DataFrame | None, coefficients: pd.DataFrame,
@@ -249,6 +253,9 @@ def _wave_layers(case: ComparisonCase, coefficients: pd.DataFrame, raos: pd.Data
     return points, curves
 
 
+@layers.cached_selections()  # the measured rows selected once per data table, not per combination
+@cached_close_fits()  # a hull's close-fit maps fitted once, not per Froude number and frequency grid
+@cached_wave_terms()  # a case's pressure-integration wave terms once, not per method and theory
 def compare_methods(cases: Sequence[ComparisonCase], *, section_methods: Sequence[str] | None = None,
                     theories: Sequence[str] | None = None, excitations: Sequence[str] | None = None,
                     g: float = 9.81, terms: int = 7, transom: bool = True, mapping_terms: int = 10,
@@ -315,7 +322,9 @@ def compare_methods(cases: Sequence[ComparisonCase], *, section_methods: Sequenc
                             kg=e["kg"], lcg=e.get("lcg"), mass=e.get("displacement"), rho=rho, g=g,
                             theory=theory, transom=transom, terms=terms, length=length,
                             excitation=excitation)
-                        wave_points, wave_curves = _wave_layers(case, result.coefficients, result.raos, g=g)
+                        # the numbers only: without their diagnostics, which pandas would deep-copy into every column read
+                        wave_points, wave_curves = _wave_layers(case, without_attrs(result.coefficients),
+                                                                without_attrs(result.raos), g=g)
                         metrics = layers.layer_metrics(layers._concat(wave_points), wave_curves)
                         if len(rad_metrics):
                             metrics = (pd.concat([rad_metrics, metrics], ignore_index=True) if len(metrics)
