@@ -251,3 +251,23 @@ def test_snakemakes_scheduler_still_has_the_rate_limit_the_hook_drops():
     source = inspect.getsource(JobScheduler)
     assert "self.job_rate_limiter = (" in source
     assert "if self.job_rate_limiter is not None:\n" in source and "self._schedule_reevalutation(" in source
+
+
+def test_a_server_no_pool_used_ends_with_the_process_not_after_its_imports(tmp_path):
+    """`snakemake -n` or a no-op run starts the server but hands out no job: at exit the server is
+    stopped, so a reader of the run's output (a pipe: here capture_output) is not kept waiting
+    while the server finishes importing its preload (a module taking 60 s to import, here)."""
+    import subprocess
+    import sys
+    import time
+
+    (tmp_path / "slow_import.py").write_text("import time\ntime.sleep(60)\n", encoding="utf-8")
+    code = ("from seakeeping.io import jobs\n"
+            "jobs.PRELOAD = (*jobs.PRELOAD, 'slow_import')\n"
+            "jobs.start_worker_server()\n")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")])}
+    start = time.monotonic()
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
+    assert done.returncode == 0, done.stderr
+    # seconds, not the 60 s import (30 s: a slow, loaded machine's start-up of two interpreters)
+    assert time.monotonic() - start < 30

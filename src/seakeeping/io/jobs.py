@@ -102,16 +102,34 @@ def start_worker_server() -> None:
     The Snakefile calls it first thing in the process that schedules the jobs: the server imports
     PRELOAD (~0.6 s: numpy, pandas, matplotlib) on the other core while this process reads the
     config, checks the input files and builds the DAG (~0.9 s), instead of after them, when the
-    first job is handed out. A run that executes no job (``-n``, ``--lint``) spends that CPU for
-    nothing; its wall time is not affected (the server is a separate process that exits with this one).
+    first job is handed out. A run that hands out no job (``-n``, ``--lint``, nothing to do) stops
+    the server at its exit (:func:`_stop_unused_server`): it would otherwise finish its imports
+    after this process, holding its stdout and stderr, so a caller reading them (a pipe, ``tee``)
+    would wait for it.
     """
     if sys.platform == "win32":
         return
+    import atexit
     from multiprocessing import forkserver
 
     _context()
     with _lock, _main_path_hidden():
         forkserver.ensure_running()
+    atexit.unregister(_stop_unused_server)
+    atexit.register(_stop_unused_server)
+
+
+def _stop_unused_server() -> None:
+    """At exit: end the forkserver if no pool was made from it (see :func:`start_worker_server`)."""
+    import signal
+    from multiprocessing import forkserver
+
+    pid = getattr(getattr(forkserver, "_forkserver", None), "_forkserver_pid", None)
+    if _pool is None and pid:
+        try:
+            os.kill(pid, signal.SIGTERM)
+        except OSError:
+            pass
 
 
 def _get_pool(workers: int) -> ProcessPoolExecutor:
