@@ -149,8 +149,20 @@ def save_svg(fig, path, title: str | None = None, **savefig) -> None:
             with plt.rc_context(STYLE):
                 fig.savefig(tmp, format="svg", metadata=metadata, **savefig, bbox_inches=bbox)
 
-        atomic_write(path, write)
-        atomic_write(figure_pdf_path(path), lambda tmp: _savefig_pdf(fig, tmp, title, **savefig, bbox_inches=bbox))
+        def write_both(svg_tmp: str) -> None:  # one draw for both files (report/dualsave.py), else two
+            def write_pdf(pdf_tmp: str) -> None:
+                from .dualsave import save_both
+
+                with plt.rc_context({**STYLE, "pdf.fonttype": 3}):
+                    if save_both(fig, svg_tmp, pdf_tmp, svg_metadata=metadata, bbox_inches=bbox, **savefig,
+                                 pdf_metadata={"CreationDate": None, **({"Title": title} if title else {})}):
+                        return
+                write(svg_tmp)
+                _savefig_pdf(fig, pdf_tmp, title, **savefig, bbox_inches=bbox)
+
+            atomic_write(figure_pdf_path(path), write_pdf)
+
+        atomic_write(path, write_both)
     finally:
         plt.close(fig)
 
