@@ -13,12 +13,15 @@ as Matplotlib's ``print_svg`` and ``print_pdf`` set them up, inside one ``MixedM
   renderer gets the same calls in the same order, and every question an artist asks the renderer
   (text metrics, canvas size, ``flipy``, image magnification) is answered by the SVG renderer.
 - The PDF therefore is laid out with the SVG renderer's text metrics (``TextToPath`` at 100 pt,
-  scaled; the PDF renderer measures FreeType at the font size): text positions may differ from a
-  plain PDF ``savefig`` by a small fraction of a point. ``Text.draw`` flips ``y`` for a renderer
+  scaled; the PDF renderer measures FreeType at the font size, each glyph's advance rounded to
+  1/64 px): right-aligned and centred text, and a legend's handles beside its longest entry,
+  may sit up to ~0.2 pt from where a plain PDF ``savefig`` puts them (0.175 pt = 0.24 px at 100 dpi
+  at most in the shipped pipeline's 136 figures). Mathtext's two metrics differ by up to ~1 pt,
+  so a figure with mathtext is not drawn by the tee. ``Text.draw`` flips ``y`` for a renderer
   whose ``flipy()`` is true (the SVG one), so :meth:`_TeeRenderer.draw_text` flips it back for
   the PDF.
 - Whatever the tee does not forward (an attribute of a renderer or graphics context it does not
-  know, ``draw_tex``, an agg filter, an iterator argument that one backend would exhaust for the
+  know, mathtext, ``draw_tex``, an agg filter, an iterator argument that one backend would exhaust for the
   other), a path effect, a layout engine, or any exception while drawing makes :func:`save_both`
   return False: the caller then writes both files with two plain ``savefig`` calls, as before.
 
@@ -50,8 +53,8 @@ _DRAW_CALLS = ("draw_path", "draw_markers", "draw_path_collection", "draw_quad_m
 #: Questions answered by the SVG renderer for both: the SVG must come out as a plain SVG savefig's.
 #: (The PDF renderer's answers are the same except flipy, handled in draw_text, and the text
 #: metrics, which lay the PDF out as the SVG.)
-_QUERIES = ("flipy", "get_canvas_width_height", "get_text_width_height_descent", "points_to_pixels",
-            "option_image_nocomposite", "option_scale_image", "get_image_magnification")
+_QUERIES = ("flipy", "get_canvas_width_height", "points_to_pixels", "option_image_nocomposite",
+            "option_scale_image", "get_image_magnification")
 #: Attributes the SVG renderer lacks and the PDF renderer has, whose absence is right for both:
 #: ``_get_font_height_metrics`` is (None, None, None) in the PDF renderer unless pdf.use14corefonts
 #: (checked in :func:`save_both`), which is what ``Text`` computes itself without it.
@@ -113,6 +116,14 @@ class _TeeRenderer:
     def close_group(self, s) -> None:
         self.svg.close_group(s)
         self.pdf.close_group(s)
+
+    def get_text_width_height_descent(self, s, prop, ismath):
+        """The SVG renderer's text metrics [pt]; mathtext (or TeX) is recorded as not supported: its two
+        metrics differ by up to ~1 pt (a ``$10^{-1}$`` tick label measured 0.85 pt wider in the PDF renderer),
+        which would move the PDF's labels by more than a pixel at 100 dpi."""
+        if ismath:
+            self.unsupported.append("mathtext")
+        return self.svg.get_text_width_height_descent(s, prop, ismath)
 
     def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None) -> None:
         self._check_args(gc, ())
