@@ -133,6 +133,8 @@ def save_svg(fig, path, title: str | None = None, **savefig) -> None:
     (:func:`seakeeping.report.pdf.write_pdf`): WeasyPrint's own drawing of the SVGs took 80 % of
     that job. Every figure of the report goes through this function (or :func:`inline_svg` for
     figures drawn in the HTML job), so a new figure kind gets its PDF without further code.
+    Both files come from one draw of the figure (:mod:`seakeeping.report.dualsave`: the SVG is
+    byte-equal to a plain SVG ``savefig``'s), or, for a figure it cannot draw, two ``savefig`` calls.
 
     ``title``: the SVG's own title (its ``<title>`` metadata, shown by viewers and kept when the
     file is copied out of the report), e.g. the hull, Fn and "lines reconstructed ..." (issue 12);
