@@ -199,3 +199,24 @@ def test_save_svg_uses_the_tee_for_a_report_figure(tmp_path, caplog):
         save_svg(fig, tmp_path / "f.svg", title="a test figure")
     assert not any("two savefig calls" in r.getMessage() for r in caplog.records)
     assert (tmp_path / "f.svg").stat().st_size > 0 and (tmp_path / "f.pdf").read_bytes().startswith(b"%PDF")
+
+
+def test_inline_svg_draws_once_or_as_before(tmp_path):
+    """inline_svg (figures the HTML job draws): the tee's PDF for a plain figure, the forked child's
+    (two savefig calls) for one the tee cannot draw; each named by its SVG's hash, the SVG as save_svg's."""
+    import base64
+    import hashlib
+
+    from seakeeping.report import figures
+
+    figures.start_inline_pdfs(tmp_path / "inline")
+    uris = [figures.inline_svg(_draw("lines+legend+fill+text+log")[0]),
+            figures.inline_svg(_fallback_figure("mathtext"))]
+    paths = figures.write_inline_pdfs(tmp_path / "inline")
+    save_svg(_draw("lines+legend+fill+text+log")[0], tmp_path / "teed.svg")
+    save_svg(_fallback_figure("mathtext"), tmp_path / "plain.svg")
+    for uri, path, name in zip(uris, paths, ("teed", "plain")):
+        svg = base64.b64decode(uri.split(",", 1)[1])
+        assert path.name == hashlib.sha256(svg).hexdigest() + ".pdf"
+        assert svg == (tmp_path / f"{name}.svg").read_bytes()
+        assert path.read_bytes() == (tmp_path / f"{name}.pdf").read_bytes()

@@ -171,8 +171,9 @@ def save_svg(fig, path, title: str | None = None, **savefig) -> None:
 
 #: The HTML job's own figures (:func:`inline_svg`): where their PDFs go (:func:`start_inline_pdfs`),
 #: the child process writing the last one, the paths written or being written, the figures
-#: whose PDFs wait for :func:`write_inline_pdfs` (no directory given yet, or no fork).
-_INLINE: dict[str, Any] = {"dir": None, "child": None, "paths": [], "deferred": []}
+#: whose PDFs wait for :func:`write_inline_pdfs` (no directory given yet, or no fork; or the PDF's
+#: bytes where it was drawn with its SVG), and the PDFs drawn with their SVGs, by path, that it writes.
+_INLINE: dict[str, Any] = {"dir": None, "child": None, "paths": [], "deferred": [], "pending": {}}
 
 
 def start_inline_pdfs(directory) -> None:
@@ -186,7 +187,7 @@ def start_inline_pdfs(directory) -> None:
         _wait_inline_child()  # left over from a job that failed in this (persistent) process
     except RuntimeError:
         pass  # that job has failed already
-    _INLINE.update({"dir": Path(directory), "child": None, "paths": [], "deferred": []})
+    _INLINE.update({"dir": Path(directory), "child": None, "paths": [], "deferred": [], "pending": {}})
     _INLINE["dir"].mkdir(parents=True, exist_ok=True)
 
 
@@ -218,22 +219,37 @@ def inline_svg(fig, **savefig) -> str:
     import io
     import os
 
+    from .dualsave import save_both
+
     plt = _pyplot()
-    svg = io.BytesIO()
+    svg, pdf = io.BytesIO(), io.BytesIO()
     try:
-        # drawn as save_svg draws (one tight box without a dry draw, no placeholder layout engine),
-        # so a figure embedded here and the same figure written by save_svg are byte-equal
+        # drawn as save_svg draws (one tight box without a dry draw, no placeholder layout engine, one
+        # draw for SVG and PDF), so a figure embedded here and the same figure written by save_svg are
+        # byte-equal, PDFs too
         options = {**savefig, "bbox_inches": _tight_bbox(fig)}
         _drop_placeholder_layout(fig)
-        with plt.rc_context(STYLE):
-            fig.savefig(svg, format="svg", metadata={"Date": None}, **options)
+        with plt.rc_context({**STYLE, "pdf.fonttype": 3}):
+            teed = save_both(fig, svg, pdf, svg_metadata={"Date": None}, pdf_metadata={"CreationDate": None},
+                             **options)
+        if not teed:  # the PDF as before (below)
+            svg = io.BytesIO()
+            with plt.rc_context(STYLE):
+                fig.savefig(svg, format="svg", metadata={"Date": None}, **options)
     except BaseException:
         plt.close(fig)
         raise
     data = svg.getvalue()
     digest = hashlib.sha256(data).hexdigest()
     folder = _INLINE["dir"]
-    if folder is None or not hasattr(os, "fork"):
+    if teed:
+        plt.close(fig)
+        if folder is None:
+            _INLINE["deferred"].append((digest, pdf.getvalue(), options))
+        else:  # written by write_inline_pdfs, as a child's would be
+            _INLINE["paths"].append(folder / f"{digest}.pdf")
+            _INLINE["pending"][_INLINE["paths"][-1]] = pdf.getvalue()
+    elif folder is None or not hasattr(os, "fork"):
         _INLINE["deferred"].append((digest, fig, options))
     else:
         path = folder / f"{digest}.pdf"
@@ -262,13 +278,19 @@ def write_inline_pdfs(directory) -> list[Path]:
     try:
         _wait_inline_child()
         paths = list(_INLINE["paths"])
-        for digest, fig, options in _INLINE["deferred"]:
+        for path, data in _INLINE["pending"].items():  # drawn with their SVGs (report/dualsave.py)
+            atomic_write(path, lambda tmp, data=data: Path(tmp).write_bytes(data))
+        for digest, fig, options in _INLINE["deferred"]:  # fig: the PDF's bytes where drawn with the SVG
             paths.append(folder / f"{digest}.pdf")
-            _write_inline_pdf(fig, paths[-1], options)
+            if isinstance(fig, bytes):
+                atomic_write(paths[-1], lambda tmp, data=fig: Path(tmp).write_bytes(data))
+            else:
+                _write_inline_pdf(fig, paths[-1], options)
     finally:
         for _, fig, _ in _INLINE["deferred"]:
-            plt.close(fig)
-        _INLINE.update({"dir": None, "child": None, "paths": [], "deferred": []})
+            if not isinstance(fig, bytes):
+                plt.close(fig)
+        _INLINE.update({"dir": None, "child": None, "paths": [], "deferred": [], "pending": {}})
     return paths
 
 
