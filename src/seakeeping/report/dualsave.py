@@ -38,6 +38,7 @@ from collections.abc import Iterator, Mapping
 from typing import Any
 
 from matplotlib import cbook
+from matplotlib.font_manager import fontManager
 from matplotlib.backends.backend_mixed import MixedModeRenderer
 from matplotlib.backends.backend_pdf import PdfFile, RendererPdf
 from matplotlib.backends.backend_svg import FigureCanvasSVG, RendererSVG
@@ -59,6 +60,10 @@ _QUERIES = ("flipy", "get_canvas_width_height", "points_to_pixels", "option_imag
 #: ``_get_font_height_metrics`` is (None, None, None) in the PDF renderer unless pdf.use14corefonts
 #: (checked in :func:`save_both`), which is what ``Text`` computes itself without it.
 _ABSENT_FOR_BOTH = frozenset({"_get_font_height_metrics"})
+
+
+#: Plain text metrics of the SVG renderer [pt] by (string, font files, size [pt]) (_TeeRenderer).
+_TEXT_METRICS: dict[tuple, tuple[float, float, float]] = {}
 
 
 class _Unsupported(Exception):
@@ -123,7 +128,16 @@ class _TeeRenderer:
         which would move the PDF's labels by more than a pixel at 100 dpi."""
         if ismath:
             self.unsupported.append("mathtext")
-        return self.svg.get_text_width_height_descent(s, prop, ismath)
+            return self.svg.get_text_width_height_descent(s, prop, ismath)
+        # TextToPath's metrics of plain text depend on the string, the font files and the size only:
+        # kept across figures (Matplotlib's own cache is per renderer, i.e. per file), same numbers
+        key = (s, tuple(fontManager._find_fonts_by_props(prop)), prop.get_size_in_points())
+        metrics = _TEXT_METRICS.get(key)
+        if metrics is None:
+            if len(_TEXT_METRICS) >= 20_000:  # a bound for a long-lived worker process
+                _TEXT_METRICS.clear()
+            metrics = _TEXT_METRICS[key] = self.svg.get_text_width_height_descent(s, prop, ismath)
+        return metrics
 
     def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None) -> None:
         self._check_args(gc, ())
