@@ -220,3 +220,21 @@ def test_inline_svg_draws_once_or_as_before(tmp_path):
         assert path.name == hashlib.sha256(svg).hexdigest() + ".pdf"
         assert svg == (tmp_path / f"{name}.svg").read_bytes()
         assert path.read_bytes() == (tmp_path / f"{name}.pdf").read_bytes()
+
+
+def test_text_metrics_kept_across_figures_only_for_the_same_font_and_size(tmp_path):
+    """The tee keeps plain-text metrics across figures: the same string in another size, family or
+    weight in a later figure must still be measured as a plain savefig measures it."""
+    for k, (size, family, weight) in enumerate([(9.0, "DejaVu Sans", "normal"), (12.0, "DejaVu Sans", "normal"),
+                                                (9.0, "DejaVu Serif", "normal"), (9.0, "DejaVu Sans", "bold")]):
+        with plt.rc_context(STYLE):
+            fig, ax = plt.subplots(figsize=(3, 2))
+            ax.set_xlabel("Wave frequency f [Hz]", size=size, family=family, weight=weight)
+            ax.legend(handles=ax.plot([0, 1], label="Wave frequency f [Hz]"), loc="upper right",
+                      prop={"size": size, "family": family, "weight": weight})
+        bbox = _tight_bbox(fig)
+        (tmp_path / str(k)).mkdir()
+        plain_svg, _ = _plain(fig, tmp_path / str(k), {}, bbox)
+        done, tee_svg, _ = _tee(fig, tmp_path / str(k), {}, bbox)
+        plt.close(fig)
+        assert done and tee_svg.read_bytes() == plain_svg.read_bytes(), (size, family, weight)

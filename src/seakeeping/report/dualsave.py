@@ -37,6 +37,7 @@ import logging
 from collections.abc import Iterator, Mapping
 from typing import Any
 
+import matplotlib as mpl
 from matplotlib import cbook
 from matplotlib.font_manager import fontManager
 from matplotlib.backends.backend_mixed import MixedModeRenderer
@@ -62,7 +63,7 @@ _QUERIES = ("flipy", "get_canvas_width_height", "points_to_pixels", "option_imag
 _ABSENT_FOR_BOTH = frozenset({"_get_font_height_metrics"})
 
 
-#: Plain text metrics of the SVG renderer [pt] by (string, font files, size [pt]) (_TeeRenderer).
+#: Plain text metrics of the SVG renderer [pt] by (string, font files, size [pt], font rcParams) (_TeeRenderer).
 _TEXT_METRICS: dict[tuple, tuple[float, float, float]] = {}
 
 
@@ -129,9 +130,11 @@ class _TeeRenderer:
         if ismath:
             self.unsupported.append("mathtext")
             return self.svg.get_text_width_height_descent(s, prop, ismath)
-        # TextToPath's metrics of plain text depend on the string, the font files and the size only:
-        # kept across figures (Matplotlib's own cache is per renderer, i.e. per file), same numbers
-        key = (s, tuple(fontManager._find_fonts_by_props(prop)), prop.get_size_in_points())
+        # TextToPath's metrics of plain text depend on the string, the font files, the size and the
+        # rcParams font_manager.get_font reads only: kept across figures (Matplotlib's own cache is
+        # per renderer, i.e. per file), same numbers
+        key = (s, tuple(fontManager._find_fonts_by_props(prop)), prop.get_size_in_points(),
+               *(mpl.rcParams[k] for k in ("text.kerning_factor", "font.enable_last_resort", "text.hinting_factor")))
         metrics = _TEXT_METRICS.get(key)
         if metrics is None:
             if len(_TEXT_METRICS) >= 20_000:  # a bound for a long-lived worker process
@@ -221,8 +224,6 @@ def save_both(fig, svg_target, pdf_target, *, svg_metadata: Mapping[str, Any] | 
     one the tee does not handle (see the module docstring): the files' contents are then
     undefined and the caller writes them with two plain ``savefig`` calls.
     """
-    import matplotlib as mpl
-
     reason = None
     if fig.get_layout_engine() is not None:
         reason = "a layout engine lays the figure out in savefig's extra draw"
