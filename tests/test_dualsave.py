@@ -193,6 +193,16 @@ def test_fallback_writes_both_files_as_two_savefig_calls(how, tmp_path, caplog):
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["f.pdf", "f.svg"]  # no temporary left
 
 
+def test_another_matplotlib_version_gets_two_savefig_calls(tmp_path, monkeypatch):
+    fig, _ = _draw("lines+legend+fill+text+log")
+    bbox = _tight_bbox(fig)
+    fig.set_layout_engine(None)
+    monkeypatch.setattr(dualsave, "MIRRORED", ())
+    done, svg, pdf = _tee(fig, tmp_path, {}, bbox)
+    plt.close(fig)
+    assert not done and not svg.exists() and not pdf.exists()  # nothing written: the caller writes both
+
+
 def test_save_svg_uses_the_tee_for_a_report_figure(tmp_path, caplog):
     fig, _ = _draw("lines+legend+fill+text+log")
     with caplog.at_level(logging.DEBUG, logger="seakeeping.report.dualsave"):

@@ -22,7 +22,8 @@ as Matplotlib's ``print_svg`` and ``print_pdf`` set them up, inside one ``MixedM
   the PDF.
 - Whatever the tee does not forward (an attribute of a renderer or graphics context it does not
   know, mathtext, ``draw_tex``, an agg filter, an iterator argument that one backend would exhaust for the
-  other), a path effect, a layout engine, or any exception while drawing makes :func:`save_both`
+  other), a path effect, a layout engine, a Matplotlib version other than :data:`MIRRORED`, or any
+  exception while drawing makes :func:`save_both`
   return False: the caller then writes both files with two plain ``savefig`` calls, as before.
 
 References: Matplotlib 3.11 ``backend_bases.FigureCanvasBase.print_figure``,
@@ -45,6 +46,11 @@ from matplotlib.backends.backend_pdf import PdfFile, RendererPdf
 from matplotlib.backends.backend_svg import FigureCanvasSVG, RendererSVG
 
 logger = logging.getLogger(__name__)
+
+#: The Matplotlib (major, minor) versions whose print_svg / print_pdf set-up :class:`FigureCanvas`
+#: mirrors and tests/test_dualsave.py has checked (SVG byte-equal to a plain savefig's); any other
+#: version gets two plain savefig calls.
+MIRRORED = ((3, 11),)
 
 #: ``savefig(backend=...)`` naming this module: its :class:`FigureCanvas` draws both files.
 BACKEND = "module://seakeeping.report.dualsave"
@@ -225,7 +231,9 @@ def save_both(fig, svg_target, pdf_target, *, svg_metadata: Mapping[str, Any] | 
     undefined and the caller writes them with two plain ``savefig`` calls.
     """
     reason = None
-    if fig.get_layout_engine() is not None:
+    if tuple(mpl.__version_info__[:2]) not in MIRRORED:
+        reason = f"matplotlib {mpl.__version__}: its renderers' set-up is not the one mirrored here"
+    elif fig.get_layout_engine() is not None:
         reason = "a layout engine lays the figure out in savefig's extra draw"
     elif savefig.get("bbox_inches") == "tight":
         reason = 'bbox_inches="tight" lays the figure out in savefig\'s extra draw'
