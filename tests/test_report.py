@@ -389,6 +389,7 @@ def test_pdf_figures_match_by_content_never_by_name(tmp_path):
     from seakeeping.report.figures import figure_pdf_path, inline_svg, write_inline_pdfs
     from seakeeping.report.pdf import figure_pdfs, swap_figures
 
+    write_inline_pdfs(tmp_path / "earlier")  # figures an earlier test drew inline and left pending
     placeholder_svg(tmp_path / "a.svg", "figure a")
     uri = "data:image/svg+xml;base64," + base64.b64encode((tmp_path / "a.svg").read_bytes()).decode()
     fig, ax = plt.subplots(figsize=(2, 2))
