@@ -70,6 +70,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from seakeeping.diagnostics import Diagnostic, SeakeepingWarning
+from seakeeping.tools.scoped import scoped_cache
 
 from .contour import contour_problems, resample_contour
 from .lewis import LewisForm, fit_lewis_forms
@@ -449,14 +450,8 @@ def cached_close_fits():
     (``method_comparison``: the wave and the forced-oscillation frequencies of every Froude number
     of a hull) fits them once. Each call gets its own deep copy of the fit. Nested use keeps the
     outer cache."""
-    if _FITS.get() is not None:
+    with scoped_cache(_FITS):
         yield
-        return
-    token = _FITS.set({})
-    try:
-        yield
-    finally:
-        _FITS.reset(token)
 
 
 def _fit_key(contours, beam, draft, area, n_params) -> tuple:

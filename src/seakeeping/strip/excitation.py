@@ -83,6 +83,7 @@ import numpy as np
 from seakeeping import conventions
 from seakeeping.diagnostics import Diagnostic, GeometryWarning
 from seakeeping.tools.numerics import exp_i
+from seakeeping.tools.scoped import scoped_cache
 
 from .coefficients import (
     RELATIVE_MOTION_THEORIES,
@@ -405,14 +406,8 @@ def cached_wave_terms():
     (the reconstruction band: every variant at every speed; method_comparison: every
     combination) computes them once. Each call gets its own deep copy, and its warnings again.
     Nested use keeps the outer cache."""
-    if _WAVE_TERMS.get() is not None:
+    with scoped_cache(_WAVE_TERMS):
         yield
-        return
-    token = _WAVE_TERMS.set({})
-    try:
-        yield
-    finally:
-        _WAVE_TERMS.reset(token)
 
 
 def _wave_terms_key(sections, wavenumber, kg, rho, g) -> tuple:

@@ -5,6 +5,8 @@
   finite-number parser.
 - :mod:`.frames`: a pandas table's columns without its ``.attrs`` (which pandas deep-copies into
   every column read).
+- :mod:`.scoped`: the activation of a cache that lives only inside a ``with`` block (the
+  close-fit, wave-term and measured-row caches).
 - :mod:`.numerics`: composite Simpson weights and PCHIP in numpy alone (SciPy's arithmetic;
   ``docs/architecture.md`` records the start-up measurement behind keeping them).
 

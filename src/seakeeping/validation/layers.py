@@ -58,6 +58,7 @@ import numpy as np
 import pandas as pd
 
 from seakeeping.conventions import fn_tag
+from seakeeping.tools.scoped import scoped_cache
 from seakeeping.validation.captive import COEFFICIENTS, CaptiveData
 from seakeeping.validation.experiments import Experiment
 from seakeeping.validation.phases import circular_difference_deg, wrap_deg
@@ -171,14 +172,8 @@ def cached_selections():
     them once, not once per combination. The data tables must not change inside the block (the
     selections are keyed on the table object); the cached arrays are read-only and every call gets
     its own dict of them. Nested use keeps the outer cache."""
-    if _SELECTIONS.get() is not None:
+    with scoped_cache(_SELECTIONS):
         yield
-        return
-    token = _SELECTIONS.set({})
-    try:
-        yield
-    finally:
-        _SELECTIONS.reset(token)
 
 
 def _selected(table: pd.DataFrame, column: str, value: str, wanted: dict) -> dict | None:
