@@ -262,6 +262,28 @@ def test_editing_the_length_reruns_geometry_and_sectional(tiny_run):
     assert {"geometry", "sectional_coefficients", "motions"} <= {rule for rule, _ in jobs}
 
 
+def test_other_package_code_reruns_every_job(tiny_run, tmp_path):
+    """Results of other seakeeping code (an upgrade, an edited module or template) are out of date:
+    every rule has the package's source digest as a param (seakeeping_source). Here the package is
+    a copy with one comment added to a report module, put first on the path for a dry run."""
+    import seakeeping
+
+    workdir, _ = tiny_run
+    package = Path(seakeeping.__file__).parent
+    copy = tmp_path / "src" / "seakeeping"
+    shutil.copytree(package, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    with open(copy / "report" / "html.py", "a", encoding="utf-8") as module:
+        module.write("# an edited module\n")
+    every = snakemake(workdir, "-n", "--forceall", "--configfile", TINY)
+    run = snakemake(workdir, "-n", "--configfile", TINY, env={"PYTHONPATH": str(copy.parent)})
+    rules = set(re.findall(r"^rule (\w+):$", run.stdout, flags=re.M))
+    assert rules == set(re.findall(r"^rule (\w+):$", every.stdout, flags=re.M))  # every job, not some
+    reasons = job_reasons(run.stdout)
+    # the first jobs rerun for their params (the later ones' reason is then their updated inputs)
+    assert "Params have changed" in reasons["geometry"] and "source sha256" in reasons["geometry"], reasons
+    assert "Nothing to be done" in snakemake(workdir, "-n", "--configfile", TINY).stdout  # the installed code: none
+
+
 def _break_transom(workdir):
     offsets = workdir / "tests/data/tiny/transom.csv"
     lines = offsets.read_text().splitlines()

@@ -13,7 +13,8 @@
 #                          result paths of the per-hull jobs (all the hull's speeds in one process)
 #   rule_params(rule[, hull]) params of a rule: one text per config key it reads
 #                          (seakeeping.io.config.RULE_KEYS), so kg reruns motions only and
-#                          `snakemake -n` names the changed key; hull=id for a rule of one hull
+#                          `snakemake -n` names the changed key, and seakeeping_source (SOURCE, the
+#                          package's version and source digest); hull=id for a rule of one hull
 #                          (the per-hull loop rules motions_<hull>, reconstruction_<hull>, ...)
 #   VUGTS1968_PATH         the Vugts (1968) semicircle data shipped in the package (Figure S1)
 #   SCRIPTS, job_script(name)   how the validation jobs run their script, e.g.
@@ -41,10 +42,15 @@ import re
 from seakeeping.conventions import fn_tag
 from seakeeping.io.config import RULE_KEYS, rule_param_texts
 from seakeeping.io.jobs import ScriptRunner
-from seakeeping.io.provenance import canonical_json
+from seakeeping import __version__
+from seakeeping.io.provenance import canonical_json, source_digest
 from seakeeping.validation.reference import VUGTS1968_PATH
 
 HULLS = list(config["hulls"])
+
+# Every rule's param seakeeping_source (rule_params): results of other package code (an upgrade,
+# an edited module or template) are out of date, as those of another config value are.
+SOURCE = f"seakeeping {__version__}, source sha256 {source_digest()}"
 
 # Worker pool in the process that schedules the jobs here (the workflow profile sets
 # force-use-threads, so a run: job is a thread of it); inline in a cluster job's own process.
@@ -141,11 +147,11 @@ def rule_params(rule, hull="{hull}"):
     one hull, rule_params(rule, hull=None) for a job over all hulls (a key's text lists every
     hull's value). The script gets the values from rule_settings(snakemake.config, hull, rule)."""
     if hull != "{hull}":
-        return rule_param_texts(config, hull, rule)
+        return {**rule_param_texts(config, hull, rule), "seakeeping_source": SOURCE}
     entry_keys, global_keys = RULE_KEYS[rule]
     names = list(entry_keys) + [f"global_{key}" for key in global_keys]
-    return {name: (lambda name: lambda wildcards: rule_param_texts(config, wildcards.hull, rule)[name])(name)
-            for name in names}
+    return {**{name: (lambda name: lambda wildcards: rule_param_texts(config, wildcards.hull, rule)[name])(name)
+               for name in names}, "seakeeping_source": SOURCE}
 
 
 

@@ -54,6 +54,24 @@ def file_sha256(path: str | os.PathLike, *, chunk: int = 1 << 20) -> str:
     return digest.hexdigest()
 
 
+def source_digest() -> str:
+    """SHA-256 over the package's own files (every file under ``seakeeping/`` but compiled
+    bytecode: the code, the report templates, the shipped data), their relative paths included.
+
+    The workflow gives it to every rule as a param (``workflow/rules/common.smk``, rule_params), so
+    a result computed by other code (an upgrade, an edited module or template) is out of date for
+    Snakemake ("params changed: seakeeping_source") and recomputed, as an edited config value or
+    script is. ~100 files, ~1 MB: a few ms, once per Snakemake process.
+    """
+    digest = hashlib.sha256()
+    files = sorted(p for p in _PACKAGE_DIR.rglob("*")
+                   if p.is_file() and "__pycache__" not in p.parts and p.suffix not in {".pyc", ".pyo"})
+    for path in files:
+        digest.update(path.relative_to(_PACKAGE_DIR).as_posix().encode("utf-8") + b"\0")
+        digest.update(path.read_bytes() + b"\0")
+    return digest.hexdigest()
+
+
 def git_state(path: str | os.PathLike | None = None) -> tuple[str | None, bool | None]:
     """(commit, dirty) of the git checkout holding ``path`` (default: this package's source).
 
