@@ -87,3 +87,24 @@ def test_broken_sidecar_error_names_file_line_and_column(tmp_path):
     path.write_text('{\n  "hull": "amecrc-01",\n  "froude": \n')  # cut short after a key
     with pytest.raises(ValueError, match=r"fn-0\.285\.json: line 4, column 1: not valid JSON"):
         prov.read_json(path)
+
+
+def test_source_digest_follows_the_package_files_not_bytecode_or_editor_files(tmp_path, monkeypatch):
+    """The workflow's seakeeping_source param: an edited module or template changes it; compiled
+    bytecode and an editor's hidden swap file do not (they would rerun every job for nothing)."""
+    package = tmp_path / "seakeeping"
+    (package / "report" / "templates").mkdir(parents=True)
+    (package / "__init__.py").write_text("x = 1\n", encoding="utf-8")
+    (package / "report" / "templates" / "page.html.j2").write_text("<p>{{ x }}</p>\n", encoding="utf-8")
+    monkeypatch.setattr(prov, "_PACKAGE_DIR", package)
+    first = prov.source_digest()
+    (package / "__pycache__").mkdir()
+    (package / "__pycache__" / "__init__.cpython-311.pyc").write_bytes(b"\x00bytecode")
+    (package / "report" / ".page.html.j2.swp").write_bytes(b"swap")
+    assert prov.source_digest() == first
+    (package / "report" / "templates" / "page.html.j2").write_text("<p>{{ x }}!</p>\n", encoding="utf-8")
+    assert prov.source_digest() != first
+    (package / "report" / "templates" / "page.html.j2").write_text("<p>{{ x }}</p>\n", encoding="utf-8")
+    assert prov.source_digest() == first
+    (package / "report" / "templates" / "page.html.j2").rename(package / "report" / "templates" / "other.html.j2")
+    assert prov.source_digest() != first  # the paths count too

@@ -54,9 +54,13 @@ def file_sha256(path: str | os.PathLike, *, chunk: int = 1 << 20) -> str:
     return digest.hexdigest()
 
 
+#: What :func:`source_digest` reads: code, templates, shipped data (not bytecode, editors' files).
+_SOURCE_SUFFIXES = frozenset({".py", ".j2", ".csv", ".json", ".yaml", ".yml", ".txt", ".typed"})
+
+
 def source_digest() -> str:
-    """SHA-256 over the package's own files (every file under ``seakeeping/`` but compiled
-    bytecode: the code, the report templates, the shipped data), their relative paths included.
+    """SHA-256 over the package's own files (under ``seakeeping/``: the code, the report templates,
+    the shipped data; not bytecode, hidden or editor files), their relative paths included.
 
     The workflow gives it to every rule as a param (``workflow/rules/common.smk``, rule_params), so
     a result computed by other code (an upgrade, an edited module or template) is out of date for
@@ -65,7 +69,8 @@ def source_digest() -> str:
     """
     digest = hashlib.sha256()
     files = sorted(p for p in _PACKAGE_DIR.rglob("*")
-                   if p.is_file() and "__pycache__" not in p.parts and p.suffix not in {".pyc", ".pyo"})
+                   if p.is_file() and p.suffix in _SOURCE_SUFFIXES and not p.name.startswith(".")
+                   and "__pycache__" not in p.parts)
     for path in files:
         digest.update(path.relative_to(_PACKAGE_DIR).as_posix().encode("utf-8") + b"\0")
         digest.update(path.read_bytes() + b"\0")
