@@ -51,12 +51,7 @@ def capture() -> dict[str, tuple[str, object]]:
     kept: dict[str, tuple[str, object]] = {}
 
     def keep(self, job):
-        from snakemake.iocontainers import Snakemake
-
-        script = os.path.abspath(job["input"].script)
-        smk = Snakemake(job["input"], job["output"], job["params"], job["wildcards"], job["threads"],
-                        job["resources"], job["log"], self.config, job["rule"], job.get("bench_iteration"),
-                        os.path.dirname(script))
+        script, smk = self.script_and_snakemake(job)
         name = f"{job['rule']}:{job['wildcards'].get('hull', '') if hasattr(job['wildcards'], 'get') else ''}"
         kept[name] = (script, smk)
         outcome = jobs.execute(script, smk, os.getcwd(), "inline")  # Snakemake removed its outputs

@@ -40,11 +40,7 @@ original = jobs.ScriptRunner.run
 out = sys.argv[1]
 
 def run(self, job):
-    from snakemake.iocontainers import Snakemake
-    script = os.path.abspath(job["input"].script)
-    smk = Snakemake(job["input"], job["output"], job["params"], job["wildcards"], job["threads"],
-                    job["resources"], job["log"], self.config, job["rule"], job.get("bench_iteration"),
-                    os.path.dirname(script))
+    script, smk = self.script_and_snakemake(job)
     name = job["rule"] + "".join("." + str(v) for v in job["wildcards"])
     with open(os.path.join(out, name + ".pickle"), "wb") as handle:
         pickle.dump((script, smk, os.getcwd()), handle)
@@ -56,17 +52,13 @@ main(sys.argv[2:])
 """
 
 _RUN = r"""
-import cProfile, importlib, io, pickle, pstats, resource, runpy, sys, time
-from seakeeping.io.jobs import PRELOAD
+import cProfile, importlib, io, pickle, pstats, runpy, sys, time
+from seakeeping.io.jobs import PRELOAD, _cpu_seconds as cpu
 for name in PRELOAD:
     importlib.import_module(name)
 with open(sys.argv[1], "rb") as handle:
     script, smk, cwd = pickle.load(handle)
 top = int(sys.argv[2])
-
-def cpu():
-    own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
-    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 profile = cProfile.Profile() if top else None
 start, cpu_start = time.perf_counter(), cpu()

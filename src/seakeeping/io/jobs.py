@@ -49,6 +49,8 @@ from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Any
 
+from seakeeping.io.joblog import _FORMAT  # the job log's line format
+
 # Imported once by the forkserver, before it forks the workers: what most jobs import (measured
 # with `python -X importtime`: pandas ~0.4 s, matplotlib.pyplot ~0.5 s, the rest ~0.3 s), and
 # WeasyPrint with pypdf (~0.45 s), which only the PDF job uses: that job is the run's serial tail,
@@ -71,7 +73,6 @@ PRELOAD = (
     "seakeeping.report.pdf_preload",  # weasyprint and pypdf, if they import
 )
 
-_FORMAT = "%(asctime)s %(levelname)s %(name)s: %(message)s"  # the job log's (seakeeping.io.joblog)
 BENCHMARK_COLUMNS = ("s", "h:m:s", "max_rss", "max_vms", "max_uss", "max_pss", "io_in", "io_out",
                      "mean_load", "cpu_time", "rule", "runner")
 
@@ -251,6 +252,18 @@ class ScriptRunner:
         self.pool = pool
         self.workers = worker_count(cores)
 
+    def script_and_snakemake(self, job: Mapping[str, Any]) -> tuple[str, Any]:
+        """The job's script (absolute path) and the ``snakemake`` object a `script:` job of
+        Snakemake would get (:class:`snakemake.iocontainers.Snakemake`), from the run block's
+        ``locals()`` (see :meth:`run`); also what the benchmarks capture of a job."""
+        from snakemake.iocontainers import Snakemake
+
+        script = os.path.abspath(job["input"].script)
+        smk = Snakemake(job["input"], job["output"], job["params"], job["wildcards"], job["threads"],
+                        job["resources"], job["log"], self.config, job["rule"], job.get("bench_iteration"),
+                        os.path.dirname(script))
+        return script, smk
+
     def run(self, job: Mapping[str, Any]) -> None:
         """Run the job's script (``job["input"].script``) in a worker, or inline.
 
@@ -258,12 +271,7 @@ class ScriptRunner:
         run block (input, output, params, wildcards, threads, resources, log, rule, bench_iteration).
         Raises :class:`JobError` when the script fails or its worker dies.
         """
-        from snakemake.iocontainers import Snakemake
-
-        script = os.path.abspath(job["input"].script)
-        smk = Snakemake(job["input"], job["output"], job["params"], job["wildcards"], job["threads"],
-                        job["resources"], job["log"], self.config, job["rule"], job.get("bench_iteration"),
-                        os.path.dirname(script))
+        script, smk = self.script_and_snakemake(job)
         task = (script, smk, os.getcwd(), "pool" if self.pool else "inline")
         if not self.pool:
             outcome = execute(*task)
