@@ -87,7 +87,8 @@ onstart:
 
 # A failed run renames the previous report to validation.STALE.html/.pdf (banner inside), so it
 # cannot be taken for the current one; a successful run removes those copies. Either way the
-# scheduler's idle wake-up timers are cancelled: Python's exit would wait ~1 s for the last one.
+# scheduler's idle wake-up timers are cancelled (left by runs that keep the job rate limit, e.g. on a
+# cluster): Python's exit would wait ~1 s for the last one.
 onerror:
     mark_stale(REPORTS, "a job failed; see the messages above")
     cancel_rescheduling_timers()

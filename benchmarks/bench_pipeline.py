@@ -13,7 +13,8 @@ Snakemake, its jobs and the worker pool (this script adopts the pool's forkserve
 exits, Linux's child subreaper, so its CPU counts too): on the shared 2-core machine the wall
 times depend on the other users, the CPU seconds much less. A validation job runs in a persistent
 worker (seakeeping.io.jobs), which measures its wall and CPU itself (no start-up to include) into
-benchmarks/out/<log path>.tsv; a `script:` job's TSV is Snakemake's (its process start-up included).
+benchmarks/out/<log path>.tsv; a `script:` rule a user adds gets Snakemake's TSV (its process
+start-up included; the shipped workflow has none).
 """
 
 from __future__ import annotations

@@ -69,7 +69,7 @@ def test_a_job_runs_its_script_with_the_snakemake_object_and_benchmarks_it(here,
     assert f"job job: wall " in log[1] and ("pool" if pool else "inline") in log[1]
     header, row = (here / "benchmarks/out/job/h.tsv").read_text().splitlines()
     values = dict(zip(header.split("\t"), row.split("\t")))
-    # the job's own seconds, not the scheduler's: a few ms for this script, far below a start-up
+    # the job's own seconds: a few ms for this script (5 s: loose on purpose, for a loaded machine)
     assert 0 < float(values["s"]) < 5 and 0 <= float(values["cpu_time"]) < 5
     assert values["rule"] == "job" and values["runner"] == ("pool" if pool else "inline")
 

@@ -45,8 +45,9 @@ def test_the_worker_writes_each_jobs_benchmark(run):
         for hull in HULLS:
             table = pd.read_csv(workdir / f"benchmarks/out/{name}/{hull}.tsv", sep="\t")
             assert list(table["runner"]) == ["pool"]
-            # the job's own seconds: well under the ~1 s a Python start-up alone costs; CPU <= wall
-            # up to the clock's resolution (1 ms) and children's time (none here)
+            # the job's own seconds, > 0 and finite (30 s: loose on purpose, for a loaded machine; it
+            # does not show that start-up is excluded, the runner column does); CPU <= wall up to the
+            # clock's resolution (1 ms) and children's time (none here)
             assert 0 < table["s"].iloc[0] < 30 and table["cpu_time"].iloc[0] <= table["s"].iloc[0] + 0.01
     assert (workdir / "benchmarks/out/particulars.tsv").is_file()
 

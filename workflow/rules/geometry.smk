@@ -23,7 +23,7 @@ rule geometry:
         SCRIPTS.run(locals())  # geometry.py in a worker process (seakeeping.io.jobs)
 
 
-rule particulars:  # no config hash: what it reads of the config is `published`; the rest is in the hydrostatics
+rule particulars:  # params: `published` alone (RULE_KEYS); the rest it reads is in the hydrostatics
     input:
         hydrostatics=[hydrostatics_json(hull) for hull in HULLS],
         script=job_script("particulars.py"),

@@ -23,6 +23,6 @@ rule method_comparison:
         **rule_params("method_comparison", hull=None),
     log:
         "logs/method_comparison.log",
-    priority: 20  # the longest job before the report (~9 s of CPU): on one core beside all the others
+    priority: 20  # one of the longest jobs (~2 s of CPU): early, on one core beside the others
     run:
         SCRIPTS.run(locals())  # method_comparison.py in a worker process (seakeeping.io.jobs)

@@ -101,7 +101,7 @@ def start_worker_server() -> None:
     """Start the pool's forkserver now, in the background (idempotent; POSIX only).
 
     The Snakefile calls it first thing in the process that schedules the jobs: the server imports
-    PRELOAD (~0.6 s: numpy, pandas, matplotlib) on the other core while this process reads the
+    PRELOAD (~1-1.5 s: numpy, pandas, matplotlib, WeasyPrint) on the other core while this process reads the
     config, checks the input files and builds the DAG (~0.9 s), instead of after them, when the
     first job is handed out. A run that hands out no job (``-n``, ``--lint``, nothing to do) stops
     the server at its exit (:func:`_stop_unused_server`): it would otherwise finish its imports
@@ -202,6 +202,8 @@ def cancel_rescheduling_timers() -> int:
     non-daemon thread, so each run ended ~1 s after its last job (measured: 1.3 s between the end of
     report_pdf and the exit of ``snakemake -j2``). Called from the Snakefile's ``onsuccess`` and
     ``onerror`` hooks, when the scheduler has returned; cancelling a timer only skips its wake-up.
+    A local run has none left since :func:`drop_local_job_rate_limit` (no limit, no timers): this
+    matters for the runs that keep the limit (a cluster executor).
     """
     timers = [thread for thread in threading.enumerate() if isinstance(thread, threading.Timer)]
     for timer in timers:
