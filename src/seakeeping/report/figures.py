@@ -115,13 +115,21 @@ def _drop_placeholder_layout(fig) -> None:
         fig.set_layout_engine(None)
 
 
+#: Matplotlib's settings for a figure's PDF: the report style, Type 3 fonts (see :func:`_savefig_pdf`).
+_PDF_STYLE = {**STYLE, "pdf.fonttype": 3}
+
+
+def _pdf_metadata(title: str | None = None) -> dict[str, Any]:
+    """A figure PDF's metadata: no creation date (equal inputs, equal bytes), the title if any."""
+    return {"CreationDate": None, **({"Title": title} if title else {})}
+
+
 def _savefig_pdf(fig, target, title: str | None = None, **savefig) -> None:
     """``fig`` as a one-page vector PDF (Type 3 fonts: text stays searchable, ~19 kB per RAO figure;
     Type 42 subsetting costs 0.36 s a figure instead of 0.06 s), no date: equal inputs, equal bytes."""
     plt = _pyplot()
-    metadata = {"CreationDate": None, **({"Title": title} if title else {})}
-    with plt.rc_context({**STYLE, "pdf.fonttype": 3}):
-        fig.savefig(target, format="pdf", metadata=metadata, **{"bbox_inches": "tight", **savefig})
+    with plt.rc_context(_PDF_STYLE):
+        fig.savefig(target, format="pdf", metadata=_pdf_metadata(title), **{"bbox_inches": "tight", **savefig})
 
 
 def save_svg(fig, path, title: str | None = None, **savefig) -> None:
@@ -155,9 +163,9 @@ def save_svg(fig, path, title: str | None = None, **savefig) -> None:
             def write_pdf(pdf_tmp: str) -> None:
                 from .dualsave import save_both
 
-                with plt.rc_context({**STYLE, "pdf.fonttype": 3}):
+                with plt.rc_context(_PDF_STYLE):
                     if save_both(fig, svg_tmp, pdf_tmp, svg_metadata=metadata, bbox_inches=bbox, **savefig,
-                                 pdf_metadata={"CreationDate": None, **({"Title": title} if title else {})}):
+                                 pdf_metadata=_pdf_metadata(title)):
                         return
                 write(svg_tmp)
                 _savefig_pdf(fig, pdf_tmp, title, **savefig, bbox_inches=bbox)
@@ -229,9 +237,8 @@ def inline_svg(fig, **savefig) -> str:
         # byte-equal, PDFs too
         options = {**savefig, "bbox_inches": _tight_bbox(fig)}
         _drop_placeholder_layout(fig)
-        with plt.rc_context({**STYLE, "pdf.fonttype": 3}):
-            teed = save_both(fig, svg, pdf, svg_metadata={"Date": None}, pdf_metadata={"CreationDate": None},
-                             **options)
+        with plt.rc_context(_PDF_STYLE):
+            teed = save_both(fig, svg, pdf, svg_metadata={"Date": None}, pdf_metadata=_pdf_metadata(), **options)
         if not teed:  # the PDF as before (below)
             svg = io.BytesIO()
             with plt.rc_context(STYLE):

@@ -87,8 +87,7 @@ def report_groups(config: Mapping[str, Any]) -> list[Group]:
     """The groups that have hulls, in the order of ``groups:`` (an undefined ``other`` last), each
     with its hulls in report order (``report.figure_order`` first, then the config's order)."""
     order = list((config.get("report") or {}).get("figure_order") or [])
-    hulls = sorted(config["hulls"], key=lambda h: (order.index(h) if h in order else len(order),
-                                                   list(config["hulls"]).index(h)))
+    hulls = sorted(config["hulls"], key=lambda h: order.index(h) if h in order else len(order))  # stable: config order
     members: dict[str, list[str]] = {}
     for hull in hulls:
         members.setdefault(group_of(config, hull), []).append(hull)

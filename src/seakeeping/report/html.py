@@ -402,14 +402,12 @@ def _range_text(low_high: Sequence[float]) -> str:
 
 
 def title_context(config: Mapping[str, Any]) -> dict[str, Any]:
-    """Section 1 (title and settings): title, the global settings, the x axis and the tested range."""
+    """Section 1 (title and settings): title and the global settings."""
     report = config.get("report", {})
     return {
         "title": report.get("title") or "Strip-theory seakeeping validation",
         "settings": {k: config.get(k) for k in ("g", "sections", "terms", "theory", "transom", "frequencies",
                                                 "excitation", "preset")},
-        "x_axis": report.get("x_axis", "frequency_hz"),
-        "tested_range_hz": report.get("tested_range_hz"),
         "reconstructed_wording": RECONSTRUCTED,
     }
 

@@ -290,6 +290,7 @@ def write_pdf(html_path, pdf_path, figures: Iterable = ()) -> None:
     layout = _in_child(_layout, swapped, base, html)
     forms = FigureForms(order)
     pdf, where, heights = layout()
+    # counted in swapped (one img per figure, as in html, but ~30x shorter: the figures' SVGs are out)
     logger.info("%d figures stamped from their PDFs, %d drawn from their SVGs, %d not displayed",
-                len(where), len(_IMG.findall(html)) - len(order), len(order) - len(where))
+                len(where), len(_IMG.findall(swapped)) - len(order), len(order) - len(where))
     write_bytes(pdf_path, forms.stamp(pdf, where, heights) if where else pdf)

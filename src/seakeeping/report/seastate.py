@@ -150,7 +150,6 @@ def seastate_section(config: Mapping[str, Any], results_dir="results", figures_d
     for hull in block["hulls"]:
         meta = _read_json(results / "seastate" / hull / "seastate.json")
         stats = pd.read_csv(results / "seastate" / hull / "statistics.csv")
-        spectra = pd.read_csv(results / "seastate" / hull / "spectra.csv")
         criteria = pd.read_csv(results / "seastate" / hull / "criteria.csv")
         limits = pd.read_csv(results / "operability" / hull / "limiting_hs.csv")
         ops = pd.read_csv(results / "operability" / hull / "operability.csv")
@@ -162,6 +161,7 @@ def seastate_section(config: Mapping[str, Any], results_dir="results", figures_d
                       f"(λ = {meta['froude_scale']:.4g})")
         ref = meta["reference"]
         if figures_dir is None:
+            spectra = pd.read_csv(results / "seastate" / hull / "spectra.csv")  # only the figures read it
             drawn = seastate_figures(spectra, stats, limits, g)
             src = {name: _svg_uri(drawn[name]) for name in FIGURES}
         else:
