@@ -243,6 +243,8 @@ def check_config(config: Mapping[str, Any], base: str | os.PathLike | None = Non
 
 
 def _hull_problems(entry: Mapping[str, Any], root: Path) -> list[str]:
+    from seakeeping.report.groups import tested_range_problem  # the groups' check too
+
     problems = []
     low, high = entry["frequency_hz"]
     if not low < high:
@@ -260,9 +262,9 @@ def _hull_problems(entry: Mapping[str, Any], root: Path) -> list[str]:
             f"kyy: {entry['kyy']} m exceeds half the length L/2 = {length / 2} m "
             "(a radius of gyration of mass within the hull cannot)"
         )
-    tested = entry.get("tested_range_hz")
-    if tested and (len(tested) != 2 or not tested[0] < tested[1]):
-        problems.append(f"tested_range_hz: {tested} must be [] or ascending [f_min, f_max] [Hz]")
+    tested = tested_range_problem(entry.get("tested_range_hz"))
+    if tested:
+        problems.append(f"tested_range_hz: {tested}")
     lcg = entry.get("lcg")
     if lcg is not None and not 0.0 <= lcg <= length:
         problems.append(f"lcg: {lcg} m from AP lies outside the hull, [0, L = {length}] m")

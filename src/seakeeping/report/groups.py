@@ -77,10 +77,18 @@ def group_problems(config: Mapping[str, Any]) -> list[str]:
         if group is not None and group not in known:
             problems.append(f"hulls.{hull}.group: {group!r} is not in groups (known: {', '.join(known)})")
     for group, entry in (config.get("groups") or {}).items():
-        tested = (entry or {}).get("tested_range_hz")
-        if tested and (len(tested) != 2 or not tested[0] < tested[1]):
-            problems.append(f"groups.{group}.tested_range_hz: {tested} must be [] or ascending [f_min, f_max] [Hz]")
+        problem = tested_range_problem((entry or {}).get("tested_range_hz"))
+        if problem:
+            problems.append(f"groups.{group}.tested_range_hz: {problem}")
     return problems
+
+
+def tested_range_problem(tested) -> str | None:
+    """What is wrong with a ``tested_range_hz`` value (a hull's or a group's), None if nothing:
+    it must be empty or an ascending pair [f_min, f_max] [Hz]."""
+    if tested and (len(tested) != 2 or not tested[0] < tested[1]):
+        return f"{tested} must be [] or ascending [f_min, f_max] [Hz]"
+    return None
 
 
 def report_groups(config: Mapping[str, Any]) -> list[Group]:
