@@ -256,8 +256,6 @@ def test_report_context_bands_only_reconstructed_hulls(tmp_path):
     assert reconstruction_context(config, [])["reconstruction_band"]["rows"] == []
 
 
-
-
 @pytest.fixture(scope="module")
 def banded_report(tmp_path_factory, band07):
     """A report of one banded hull (AMECRC #07, real envelope) and one published-lines hull."""

@@ -77,7 +77,7 @@ def _raos(scale: float) -> pd.DataFrame:
     return table
 
 
-def testwithout_attrs_drops_the_attrs_only():
+def test_without_attrs_drops_the_attrs_only():
     table = _raos(1.0)
     table.attrs["diagnostics"] = [{"kind": "lewis", "section": i} for i in range(50)]
     bare = without_attrs(table)

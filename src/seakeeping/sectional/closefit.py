@@ -471,7 +471,6 @@ def _close_fit_once(contours, beam, draft, area, n_params) -> CloseFitForm:
         return close_fit(contours, beam, draft, area, n_params=n_params)
     try:
         key = _fit_key(contours, beam, draft, area, n_params)
-        hash(key)
     except (TypeError, ValueError):  # inputs close_fit itself rejects: let it say why
         return close_fit(contours, beam, draft, area, n_params=n_params)
     form = cache.get(key)

@@ -297,14 +297,12 @@ def _energy_diagnostics(b33, energy, form, omega, segments, lid, rho, g) -> list
     return diagnostics
 
 
-def _log_integral(c, length, log_c=None, log_cl=None):
+def _log_integral(c, length, log_c, log_cl):
     """int_0^L ln(c - t) dt = H(c) - H(c - L), H(w) = w ln w - w (real part used).
 
-    ``log_c``, ``log_cl``: ln c and ln(c - L) if already at hand.
+    ``log_c``, ``log_cl``: ln c and ln(c - L), computed once by the caller.
     """
-    def h(wv, log_w):
-        return wv * (np.log(wv) if log_w is None else log_w) - wv
-    return h(c, log_c) - h(c - length, log_cl)
+    return (c * log_c - c) - ((c - length) * log_cl - (c - length))
 
 
 def _node_count(half_width: float, radius: float) -> int:

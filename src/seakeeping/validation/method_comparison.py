@@ -202,25 +202,8 @@ def added_resistance_points(raos: pd.DataFrame, experiment) -> pd.DataFrame:
                          rows["source_ref"])
 
 
-def case_metrics(case: ComparisonCase, *, radiation: pd.DataFrame | None, coefficients: pd.DataFrame,
-                 raos: pd.DataFrame, g: float = 9.81) -> pd.DataFrame:
-    """Layer metrics of one case for one combination (:data:`~seakeeping.validation.layers.METRIC_COLUMNS`).
-
-    Parameters
-    ----------
-    case : the hull, Fn and data
-    radiation : global A_jk, B_jk [SI] at the forced-oscillation frequencies, or None without them
-    coefficients : the motions' coefficient table (F3_re ... F5_im) on the wave grid
-    raos : the motions' RAO table on the wave grid
-    g : acceleration of gravity [m/s^2]
-    """
-    points, curves = _radiation_layer(case, radiation, g=g)
-    wave_points, wave_curves = _wave_layers(case, coefficients, raos, g=g)
-    return layers.layer_metrics(layers._concat(points + wave_points), {**curves, **wave_curves})
-
-
 def _radiation_layer(case: ComparisonCase, radiation: pd.DataFrame | None, *, g: float) -> tuple[list, dict]:
-    """Points and curves of the radiation layer (:func:`case_metrics`); none without forced data."""
+    """Points and curves of the radiation layer of a case (:func:`compare_methods`); none without forced data."""
     length = float(case.entry["length"])
     points, curves = [], {}
     if radiation is not None and case.forced:
@@ -236,7 +219,7 @@ def _radiation_layer(case: ComparisonCase, radiation: pd.DataFrame | None, *, g:
 
 def _wave_layers(case: ComparisonCase, coefficients: pd.DataFrame, raos: pd.DataFrame, *,
                  g: float) -> tuple[list, dict]:
-    """Points and curves of the excitation and motions layers (:func:`case_metrics`)."""
+    """Points and curves of the excitation and motions layers of a case (:func:`compare_methods`)."""
     length = float(case.entry["length"])
     points, curves = [], {}
     if case.wave_loads:
@@ -313,7 +296,7 @@ def compare_methods(cases: Sequence[ComparisonCase], *, section_methods: Sequenc
                     radiation = (None if forced is None else
                                  _radiation_frame(case, *forced, we_forced, theory=theory, transom=transom, g=g))
                     # the radiation layer's metrics depend on the theory only: once for every excitation
-                    # (its groups come first and are disjoint from the others': the rows of case_metrics)
+                    # (its groups come first and are disjoint from the others': the rows of one layer_metrics call)
                     rad_points, rad_curves = _radiation_layer(case, radiation, g=g)
                     rad_metrics = layers.layer_metrics(layers._concat(rad_points), rad_curves)
                     for excitation in excitations:
