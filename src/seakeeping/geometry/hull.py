@@ -439,6 +439,29 @@ def _dense_area(table: OffsetTable) -> np.ndarray:
     return hermite(x, area, slope, np.linspace(x[0], x[-1], _DENSE_STATIONS))
 
 
+def _where(table: OffsetTable) -> str:
+    return str(table.source) if table.source is not None else table.name
+
+
+def _check_volume(table: OffsetTable, volume: float, awp: float) -> None:
+    """Refuse a table without volume [m^3] or waterplane [m^2] (:func:`hydrostatics`)."""
+    if not volume > 0.0:
+        raise OffsetsError(_where(table), "", "the offsets enclose no volume (all half-breadths zero?)")
+    if not awp > 0.0:
+        raise OffsetsError(_where(table), "", "no waterplane: the design waterline (last row) has no breadth")
+
+
+def _check_form(table: OffsetTable, cb: float, wetted: float) -> None:
+    """Refuse a table whose CB [-] lies outside (0, 1] or whose wetted surface [m^2] is not finite."""
+    if not 0.0 < cb <= 1.0 + 1e-9:  # 1e-9: round-off of a box, whose CB is exactly 1
+        raise OffsetsError(_where(table), "", f"computed block coefficient CB = {cb:.6g} lies outside (0, 1]: the "
+                                              "offsets do not describe a hull (stations or waterlines out of order "
+                                              "or mistyped?)")
+    if not np.isfinite(wetted):
+        raise OffsetsError(_where(table), "", "the wetted surface is not finite (stations or waterlines at round-off "
+                                              "spacing?)")
+
+
 def volume_and_wetted_surface(table: OffsetTable) -> tuple[float, float]:
     """Volume [m^3] and wetted surface [m^2] of :func:`hydrostatics` of ``table``, bit for bit,
     without the other particulars (for a fit that needs only these two, e.g.
@@ -446,21 +469,19 @@ def volume_and_wetted_surface(table: OffsetTable) -> tuple[float, float]:
 
     The same arithmetic as :func:`hydrostatics`: the sectional areas by Simpson over z, their
     integral along x (the Simpson rows of a stacked call are row by row the arithmetic of one
-    call each), the girth integral of :func:`_wetted_surface`. A table :func:`hydrostatics`
-    rejects (no volume, no waterplane, CB outside (0, 1], a wetted surface not finite) goes to
-    :func:`hydrostatics` itself, so it raises the same error.
+    call each), the girth integral of :func:`_wetted_surface`; a table :func:`hydrostatics`
+    rejects (no volume, no waterplane, CB outside (0, 1], a wetted surface not finite) gets the same
+    error (the same checks, :func:`_check_volume` and :func:`_check_form`).
     """
     x, z, y = table.stations, table.waterlines, table.half_breadths
     beam_x = 2.0 * y[-1]
     area_x = 2.0 * simpson(y, z, axis=0)
     volume, awp = (float(v) for v in simpson(np.stack([area_x, beam_x]), x))
-    if volume > 0.0 and awp > 0.0:
-        cb = volume / (table.length * float(beam_x.max()) * table.draft)
-        wetted = _wetted_surface(x, z, y)
-        if 0.0 < cb <= 1.0 + 1e-9 and np.isfinite(wetted):  # hydrostatics' own tests
-            return volume, wetted
-    h = hydrostatics(table)  # raises its error
-    return h.volume, h.wetted_surface
+    _check_volume(table, volume, awp)
+    cb = volume / (table.length * float(beam_x.max()) * table.draft)
+    wetted = _wetted_surface(x, z, y)
+    _check_form(table, cb, wetted)
+    return volume, wetted
 
 
 def hydrostatics(table: OffsetTable, rho: float = 1000.0) -> Hydrostatics:
@@ -490,11 +511,7 @@ def hydrostatics(table: OffsetTable, rho: float = 1000.0) -> Hydrostatics:
     # the integrals along x in one Simpson call (row by row the same arithmetic as one call each)
     volume, awp, first_area, first_moment, first_beam = (
         float(v) for v in simpson(np.stack([area_x, beam_x, x * area_x, moment_x, x * beam_x]), x))
-    where = str(table.source) if table.source is not None else table.name
-    if not volume > 0.0:
-        raise OffsetsError(where, "", "the offsets enclose no volume (all half-breadths zero?)")
-    if not awp > 0.0:
-        raise OffsetsError(where, "", "no waterplane: the design waterline (last row) has no breadth")
+    _check_volume(table, volume, awp)
     lcb = first_area / volume
     kb = first_moment / volume
     lcf = first_beam / awp
@@ -505,11 +522,7 @@ def hydrostatics(table: OffsetTable, rho: float = 1000.0) -> Hydrostatics:
     length, beam, draft = table.length, float(beam_x.max()), table.draft
     wetted = _wetted_surface(x, z, y)
     cb = volume / (length * beam * draft)
-    if not 0.0 < cb <= 1.0 + 1e-9:  # 1e-9: round-off of a box, whose CB is exactly 1
-        raise OffsetsError(where, "", f"computed block coefficient CB = {cb:.6g} lies outside (0, 1]: the offsets "
-                                      "do not describe a hull (stations or waterlines out of order or mistyped?)")
-    if not np.isfinite(wetted):
-        raise OffsetsError(where, "", "the wetted surface is not finite (stations or waterlines at round-off spacing?)")
+    _check_form(table, cb, wetted)
     logger.debug("%s: V = %.6g m^3, S = %.6g m^2", table.name, volume, wetted)
     return Hydrostatics(
         volume=volume,
