@@ -30,13 +30,7 @@ rule figures_series:
     input:
         summary="results/series/{series}/summary.csv",
         # the AMECRC models placed on the charts (seakeeping.report.series.amecrc_points)
-        raos=[
-            rao_csv(hull, tag)
-            for hull, tag in hull_fn_pairs()
-            if hull.startswith("amecrc-")
-            and (hull_entry(hull).get("published") or {}).get("beam_m")
-            and (hull_entry(hull).get("published") or {}).get("draft_m")
-        ],
+        raos=[rao_csv(hull, tag) for hull in amecrc_models(config) for tag in fn_tags(hull)],
         script=job_script("figures_series.py"),
     output:
         # one chart per Fn, fn-<tag>.svg + .pdf; none when no parameter varies (known only from the summary)

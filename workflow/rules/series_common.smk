@@ -10,7 +10,7 @@
 #
 # Wildcards: {series} matches configured names only, {batch} four digits.
 
-from seakeeping.series.spec import batch_count, batch_settings, batch_tag, check_all_series
+from seakeeping.series.spec import amecrc_models, batch_count, batch_settings, batch_tag, check_all_series
 
 check_all_series(config)
 

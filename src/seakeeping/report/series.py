@@ -22,6 +22,7 @@ import pandas as pd
 
 from seakeeping.series.batch import PEAK_QUANTITIES, peaks
 from seakeeping.series.regression import FOLDS, MAX_DEGREE, MIN_GAIN, fit_peak_regression
+from seakeeping.series.spec import amecrc_models
 
 logger = logging.getLogger(__name__)
 
@@ -92,10 +93,9 @@ def amecrc_points(config: Mapping[str, Any], rao_dir: str | Path = "results/rao"
     speeds without an RAO file are left out.
     """
     rows = []
-    for hull, entry in config.get("hulls", {}).items():
-        published = entry.get("published") or {}
-        if not hull.startswith("amecrc-") or not published.get("beam_m") or not published.get("draft_m"):
-            continue
+    for hull in amecrc_models(config):
+        entry = config["hulls"][hull]
+        published = entry["published"]
         for fn in entry["froude"]:
             path = Path(rao_dir) / hull / f"fn-{float(fn):.3f}.csv"
             if not path.is_file():

@@ -183,6 +183,18 @@ def batch_settings(config: Mapping[str, Any], name: str, batch: int) -> dict[str
     return json.loads(json.dumps(settings, sort_keys=True))  # plain, key-sorted (a rule param)
 
 
+def amecrc_models(config: Mapping[str, Any]) -> list[str]:
+    """The configured AMECRC models that a series' design charts place among their variants: the
+    hulls ``amecrc-*`` whose ``published`` entry gives beam_m and draft_m (for L/B and B/T), in
+    config order (:func:`seakeeping.report.series.amecrc_points`; rule figures_series' inputs)."""
+    out = []
+    for hull, entry in config.get("hulls", {}).items():
+        published = entry.get("published") or {}
+        if hull.startswith("amecrc-") and published.get("beam_m") and published.get("draft_m"):
+            out.append(hull)
+    return out
+
+
 def batch_tag(batch: int) -> str:
     """The batch number as it appears in file names: ``0003``."""
     return f"{int(batch):04d}"
