@@ -405,10 +405,21 @@ def rao_figure(raos: pd.DataFrame, quantity: str, experiments: Sequence[Experime
     return fig
 
 
+def _phase_curve(x, phase):
+    """Phases [deg] sorted by ``x``, with NaN at the wraps, so the line does not draw the 360 deg
+    jump (the RAO figures' phase panels and the forward-speed figures)."""
+    order = np.argsort(x)
+    x, p = np.asarray(x, float)[order], np.asarray(phase, float)[order]
+    jump = np.abs(np.diff(p)) > 180
+    if jump.any():
+        cut = np.flatnonzero(jump) + 1
+        x, p = np.insert(x, cut, np.nan), np.insert(p, cut, np.nan)
+    return x, p
+
+
 def _phase_panel(ax, x, raos: pd.DataFrame, quantity: str, experiments: Sequence[Experiment], x_axis: str) -> None:
     """The phase panel of :func:`rao_figure`: computed phase (line, not drawn across the wrap) and
     the tank files' phases (markers, suspect phases ringed), [deg] in (-180, 180]."""
-    from seakeeping.report.speed import _phase_curve  # the wrap-cutting line of the forward-speed figures
     from seakeeping.validation.phases import wrap_deg
 
     ax.plot(*_phase_curve(x, wrap_deg(raos[f"{quantity}_phase_deg"].to_numpy(dtype=float))), color="C0")

@@ -33,7 +33,7 @@ import numpy as np
 import pandas as pd
 
 from seakeeping.conventions import fn_tag
-from seakeeping.report.figures import STYLE, _pyplot, save_svg
+from seakeeping.report.figures import STYLE, _phase_curve, _pyplot, save_svg
 from seakeeping.validation import layers
 
 logger = logging.getLogger(__name__)
@@ -86,17 +86,6 @@ def _scatter(ax, points: pd.DataFrame, *, by_group: bool, group_label: str = "")
         if len(bad):
             ax.plot(bad["x"], bad["measured"], marker, ms=5, color="tab:red", mfc="none", ls="none",
                     label="suspect (not in metrics)")
-
-
-def _phase_curve(x, phase):
-    """Wrapped phases with NaN at the jumps, so the line does not draw the 360 deg wrap."""
-    order = np.argsort(x)
-    x, p = np.asarray(x, float)[order], np.asarray(phase, float)[order]
-    jump = np.abs(np.diff(p)) > 180
-    if jump.any():
-        cut = np.flatnonzero(jump) + 1
-        x, p = np.insert(x, cut, np.nan), np.insert(p, cut, np.nan)
-    return x, p
 
 
 def forced_amplitudes(data) -> str:
