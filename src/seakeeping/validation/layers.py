@@ -148,9 +148,10 @@ def _frame(layer, hull, froude, quantity, x, measured, computed, inside, suspect
                                  refs, phase=phase), columns=list(POINT_COLUMNS))
 
 
-def _phase_frame(layer, hull, froude, quantity, rows: pd.DataFrame, x, x_curve, phase_curve_deg):
-    """The measured phases [deg] of ``rows`` (those that have one) against the computed phase curve."""
-    has = rows["phase_deg_notna"]
+def _phase_frame(layer, hull, froude, quantity, rows: dict, x, x_curve, phase_curve_deg):
+    """The measured phases [deg] of ``rows`` (:func:`_selected`'s arrays; those rows that have a
+    phase) against the computed phase curve."""
+    has = ~np.isnan(rows["phase_deg"])
     if not has.any():
         return pd.DataFrame()
     phase, inside = _interp_phase(x[has], x_curve, phase_curve_deg)
@@ -202,10 +203,7 @@ def _select(table: pd.DataFrame, column: str, value: str, wanted: dict) -> dict 
         return None
     out = {}
     for name, dtype in wanted.items():
-        if name == "phase_deg_notna":
-            out[name] = table["phase_deg"].notna().to_numpy()[mask]
-        else:
-            out[name] = (table[name].to_numpy() if dtype is None else table[name].to_numpy(dtype))[mask]
+        out[name] = (table[name].to_numpy() if dtype is None else table[name].to_numpy(dtype))[mask]
     return out
 
 
@@ -213,7 +211,7 @@ _RADIATION_COLUMNS = {"omega_e_sqrt_L_over_g": float, "value": float, "suspect":
                       "amplitude_as_published": float, "source_ref": None}
 _WAVE_COLUMNS = {"wavelength_over_L": float, "omega": float, "value": float, "suspect": None,
                  "wave_amplitude_m": float, "source_ref": None}
-_PHASE_COLUMNS = {"phase_deg_notna": None, "phase_deg": float, "phase_suspect": bool}
+_PHASE_COLUMNS = {"phase_deg": float, "phase_suspect": bool}
 
 
 def radiation_points(computed: pd.DataFrame, data: CaptiveData, *, g: float = 9.81) -> pd.DataFrame:
